@@ -59,7 +59,8 @@ pub struct IntegratorSpec {
     #[serde(default)]
     pub method: MethodSpec,
     /// RK4: the largest step, s (rounded down so whole steps fill each output interval).
-    /// Dopri5: the largest step the controller may take.
+    /// Dopri5: the largest step the controller may take (outputs between steps come from
+    /// its continuous extension, with the model evaluated at each output time).
     #[serde(default = "default_step")]
     pub step_s: f64,
     /// Dopri5 relative tolerance.
@@ -68,6 +69,10 @@ pub struct IntegratorSpec {
     /// Dopri5 absolute tolerance (state units: m, rad, m/s, rad/s).
     #[serde(default = "default_atol")]
     pub atol: f64,
+    /// Dopri5: the largest step across a contact made or lost (lift-off, landing, a stop);
+    /// absent: no limit. 1e-3 resolves the landings of a flying tank (docs/PERFORMANCE.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub event_step_s: Option<f64>,
 }
 
 impl Default for IntegratorSpec {
@@ -77,6 +82,7 @@ impl Default for IntegratorSpec {
             step_s: default_step(),
             rtol: default_rtol(),
             atol: default_atol(),
+            event_step_s: None,
         }
     }
 }
@@ -103,15 +109,18 @@ fn default_speed() -> f64 {
 fn default_duration() -> f64 {
     40.0
 }
-/// RK4 step; for Dopri5 the largest step.
+/// The largest step. Dopri5's outputs are interpolated, so the output interval does not bound
+/// its steps; RK4 lands on every output time, so its step is at most the output interval.
 fn default_step() -> f64 {
-    0.002
+    0.01
 }
+/// Dopri5 tolerances: within 0.5 % of a tenfold tighter run on every Table-2 RMS value on
+/// paper-like roads, at a third of the cost of 1e-6 (docs/PERFORMANCE.md).
 fn default_rtol() -> f64 {
-    1e-6
+    1e-3
 }
 fn default_atol() -> f64 {
-    1e-6
+    1e-4
 }
 fn default_rate() -> f64 {
     500.0
@@ -148,22 +157,22 @@ fn positive(key: &str, x: f64) -> Result<f64, SpecError> {
     }
 }
 
-impl ScenarioSpec {
-    pub fn validate(&self) -> Result<Scenario, SpecError> {
-        let speed_kmh = positive("speed_kmh", self.speed_kmh)?;
-        let duration_s = positive("duration_s", self.duration_s)?;
-        let rate = positive("output.rate_hz", self.output.rate_hz)?;
-        let i = &self.integrator;
-        let step_s = positive("integrator.step_s", i.step_s)?;
-        let integrator = match i.method {
+impl IntegratorSpec {
+    pub fn validate(&self) -> Result<IntegratorChoice, SpecError> {
+        let step_s = positive("integrator.step_s", self.step_s)?;
+        Ok(match self.method {
             MethodSpec::Rk4 => IntegratorChoice::Rk4 { step_s },
             MethodSpec::Dopri5 => {
-                let rtol = positive("integrator.rtol", i.rtol)?;
-                let atol = positive("integrator.atol", i.atol)?;
+                let rtol = positive("integrator.rtol", self.rtol)?;
+                let atol = positive("integrator.atol", self.atol)?;
+                let event_step_s = match self.event_step_s {
+                    Some(h) => positive("integrator.event_step_s", h)?,
+                    None => f64::INFINITY,
+                };
                 if rtol >= 0.1 {
                     return Err(SpecError::new(
                         "integrator.rtol",
-                        format!("{rtol} is too loose to mean anything; use 1e-3 or less"),
+                        format!("{rtol} is too loose to mean anything; use 1e-2 or less"),
                     ));
                 }
                 IntegratorChoice::Dopri5(Dopri5Parameters {
@@ -171,9 +180,19 @@ impl ScenarioSpec {
                     atol,
                     max_step_s: step_s,
                     min_step_s: 1e-12,
+                    event_step_s,
                 })
             }
-        };
+        })
+    }
+}
+
+impl ScenarioSpec {
+    pub fn validate(&self) -> Result<Scenario, SpecError> {
+        let speed_kmh = positive("speed_kmh", self.speed_kmh)?;
+        let duration_s = positive("duration_s", self.duration_s)?;
+        let rate = positive("output.rate_hz", self.output.rate_hz)?;
+        let integrator = self.integrator.validate()?;
         let terrain = self.terrain.validate()?;
         Ok(Scenario {
             name: self.name.clone(),

@@ -1,5 +1,6 @@
-//! The simulation loop: the model driven over a terrain profile at constant speed, integrated
-//! from output time to output time, each output sample handed to an `Observer`.
+//! The simulation loop: the model driven over a terrain profile at constant speed, each output
+//! sample handed to an `Observer`. RK4 steps land on the output times; Dormand–Prince steps
+//! freely and its outputs are read from its continuous extension.
 
 use crate::eom::{DOF, GasExhausted, Model, STATE, StationState};
 use crate::error::SimulationError;
@@ -221,6 +222,15 @@ impl<F: Formulation + ?Sized> OdeSystem<STATE> for Driven<'_, F> {
         dy[DOF..].copy_from_slice(&self.qdd);
         Ok(())
     }
+    /// Three bits per station: lifted off, on the rebound stop, on the bump stop.
+    fn regime(&self) -> u64 {
+        self.stations.iter().enumerate().fold(0, |bits, (k, s)| {
+            let b = s.lifted_off as u64
+                | (s.on_rebound_stop as u64) << 1
+                | (s.on_bump_stop as u64) << 2;
+            bits | b << (3 * k)
+        })
+    }
 }
 
 /// Name of state component `i` for error messages.
@@ -360,15 +370,9 @@ fn drive<F: Formulation + ?Sized>(
             rate_hz,
             observer,
         )?,
-        IntegratorChoice::Dopri5(params) => march(
-            Dopri5::new(params),
-            sys,
-            &mut y,
-            &mut dy,
-            n_out,
-            rate_hz,
-            observer,
-        )?,
+        IntegratorChoice::Dopri5(params) => {
+            march_dense(Dopri5::new(params), sys, y, dy, n_out, rate_hz, observer)?
+        }
     };
     Ok(RunStats {
         integrator,
@@ -391,4 +395,60 @@ fn march<I: Integrator<STATE>, F: Formulation + ?Sized>(
         observer.observe(&sys.sample(t1, y));
     }
     Ok(int.stats())
+}
+
+/// Free adaptive steps, not bounded by the output grid; each output sample is the step's
+/// continuous extension at the output time, with the model evaluated there (one evaluation per
+/// sample that does not fall on a step end), so every output is the model's exact response to
+/// the interpolated state.
+fn march_dense<F: Formulation + ?Sized>(
+    mut int: Dopri5<STATE>,
+    sys: &mut Driven<F>,
+    mut y: [f64; STATE],
+    mut dy: [f64; STATE],
+    n_out: u64,
+    rate_hz: f64,
+    observer: &mut dyn Observer,
+) -> Result<IntegratorStats, SimulationError> {
+    let t_stop = n_out as f64 / rate_hz;
+    let (mut y_out, mut dy_out) = ([0.0; STATE], [0.0; STATE]);
+    let mut sample_evaluations = 0;
+    let mut t = 0.0;
+    let mut next = 1;
+    while next <= n_out {
+        let t_new = int.step(sys, t, t_stop, &mut y, &mut dy)?;
+        // the system still holds its outputs at (t_new, y) from the step's last stage
+        let mut holds_step_end = true;
+        while next <= n_out {
+            let t_out = if next == n_out {
+                t_stop
+            } else {
+                next as f64 / rate_hz
+            };
+            if t_out > t_new {
+                break;
+            }
+            if t_out == t_new {
+                if !holds_step_end {
+                    sys.rhs(t_out, &y, &mut dy_out)
+                        .map_err(|e| SimulationError::from(IntegrationError::System(e)))?;
+                    sample_evaluations += 1;
+                }
+                observer.observe(&sys.sample(t_out, &y));
+            } else {
+                holds_step_end = false;
+                int.interpolate(t_out, &mut y_out);
+                sys.rhs(t_out, &y_out, &mut dy_out)
+                    .map_err(|e| SimulationError::from(IntegrationError::System(e)))?;
+                sample_evaluations += 1;
+                observer.observe(&sys.sample(t_out, &y_out));
+            }
+            next += 1;
+        }
+        t = t_new;
+    }
+    let mut stats = int.stats();
+    stats.rhs_evaluations += sample_evaluations;
+    stats.output_evaluations = sample_evaluations;
+    Ok(stats)
 }

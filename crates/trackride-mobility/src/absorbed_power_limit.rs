@@ -37,6 +37,7 @@ impl Default for AbsorbedPowerParameters {
                 atol: 1e-6,
                 max_step_s: 0.002,
                 min_step_s: 1e-12,
+                event_step_s: f64::INFINITY,
             }),
             threshold_w: SIX_WATTS,
         }

@@ -59,6 +59,7 @@ impl ObstacleCrossing {
                 atol: 1e-6,
                 max_step_s: 0.002,
                 min_step_s: 1e-12,
+                event_step_s: f64::INFINITY,
             }),
             corner_hz: SHOCK_CORNER_HZ,
             phase: FilterPhase::Causal,

@@ -125,6 +125,7 @@ pub fn free_decay_peak_hz<F: Formulation>(model: &F, e: &FreeDecay) -> Result<f6
         atol: 1e-10,
         max_step_s: 1e-3,
         min_step_s: 1e-14,
+        event_step_s: f64::INFINITY,
     });
     let mut rec = Coordinate {
         index: e.coordinate,

@@ -34,6 +34,7 @@ fn rms_bounce(gd_n0_m3: f64, seed: u64) -> (f64, f64) {
             atol: 1e-6,
             max_step_s: 0.002,
             min_step_s: 1e-12,
+            event_step_s: f64::INFINITY,
         }),
     };
     let r = compare(

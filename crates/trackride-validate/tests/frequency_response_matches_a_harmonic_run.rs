@@ -50,6 +50,7 @@ fn linear_gain_predicts_the_harmonic_response() {
             atol: 1e-10,
             max_step_s: 1e-3,
             min_step_s: 1e-14,
+            event_step_s: f64::INFINITY,
         }),
     };
     let mut rec = Driver(Vec::new());

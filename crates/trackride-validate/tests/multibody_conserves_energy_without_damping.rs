@@ -58,6 +58,7 @@ fn energy_is_conserved_to_1e_6_over_10_s_of_free_motion() {
         atol: 1e-12,
         max_step_s: 1e-3,
         min_step_s: 1e-14,
+        event_step_s: f64::INFINITY,
     });
     let mut trace = EnergyTrace {
         model: &mb,
@@ -118,6 +119,7 @@ fn the_damper_only_dissipates() {
         atol: 1e-12,
         max_step_s: 1e-3,
         min_step_s: 1e-14,
+        event_step_s: f64::INFINITY,
     });
     let mut trace = EnergyTrace {
         model: &mb,

@@ -27,7 +27,7 @@ pub struct Args {
     /// Timed runs of each variant; the report shows medians.
     #[arg(long, default_value_t = 5, value_name = "N")]
     repeats: usize,
-    /// Dopri5 with rtol = atol = TOL instead of the scenario's integrator.
+    /// Dopri5 with rtol = TOL, atol = TOL/10 instead of the scenario's integrator.
     #[arg(long, value_name = "TOL", conflicts_with = "rk4_step")]
     tolerance: Option<f64>,
     /// Fixed-step RK4 with this step, s, instead of the scenario's integrator.
@@ -68,23 +68,43 @@ fn positive(flag: &str, x: f64) -> Result<f64> {
     }
 }
 
-fn dopri5(tol: f64, max_step_s: f64) -> IntegratorChoice {
+/// Dopri5 at rtol = `tol` and atol = `tol`/10 (the ratio of the scenario defaults), keeping
+/// `base`'s limit on steps across contacts when it is Dopri5.
+fn dopri5(base: &IntegratorChoice, tol: f64, max_step_s: f64) -> IntegratorChoice {
+    let event_step_s = match base {
+        IntegratorChoice::Dopri5(d) => d.event_step_s,
+        IntegratorChoice::Rk4 { .. } => f64::INFINITY,
+    };
     IntegratorChoice::Dopri5(Dopri5Parameters {
         rtol: tol,
-        atol: tol,
+        atol: tol / 10.0,
         max_step_s,
         min_step_s: 1e-12,
+        event_step_s,
     })
+}
+
+/// A tolerance in the fewest digits that name it (1e-5, not 1.0000000000000002e-5).
+fn short(x: f64) -> String {
+    (0..6)
+        .map(|d| format!("{x:.d$e}"))
+        .find(|t| t.parse::<f64>().is_ok_and(|y| (y / x - 1.0).abs() < 1e-9))
+        .unwrap_or_else(|| format!("{x:e}"))
 }
 
 fn describe(i: &IntegratorChoice) -> String {
     match i {
         IntegratorChoice::Rk4 { step_s } => format!("rk4 step {} ms", step_s * 1e3),
         IntegratorChoice::Dopri5(p) => {
+            let events = if p.event_step_s.is_finite() {
+                format!(", {} ms across contacts", p.event_step_s * 1e3)
+            } else {
+                String::new()
+            };
             format!(
-                "dopri5 rtol {:e} atol {:e} max step {} ms",
-                p.rtol,
-                p.atol,
+                "dopri5 rtol {} atol {} max step {} ms{events}",
+                short(p.rtol),
+                short(p.atol),
                 p.max_step_s * 1e3
             )
         }
@@ -314,10 +334,10 @@ fn load(a: &Args) -> Result<Case> {
         let tol = positive("--tolerance", tol)?;
         if tol >= 0.1 {
             return Err(anyhow!(
-                "--tolerance: {tol} is too loose to mean anything; use 1e-3 or less"
+                "--tolerance: {tol} is too loose to mean anything; use 1e-2 or less"
             ));
         }
-        sc.integrator = dopri5(tol, max_step);
+        sc.integrator = dopri5(&sc.integrator, tol, max_step);
     }
     if let Some(h) = a.rk4_step {
         sc.integrator = IntegratorChoice::Rk4 {
@@ -374,18 +394,16 @@ pub fn run(a: Args) -> Result<()> {
         Some(time_variant(&case, a.repeats, true, false)?)
     };
     let accuracy = if a.accuracy {
-        let tol = match p.integrator {
-            IntegratorChoice::Dopri5(d) => d.rtol,
-            IntegratorChoice::Rk4 { .. } => 1e-6,
+        // both tolerances tenfold tighter; RK4 against Dopri5 at 1e-7
+        let integrator = match p.integrator {
+            IntegratorChoice::Dopri5(d) => IntegratorChoice::Dopri5(Dopri5Parameters {
+                rtol: d.rtol / 10.0,
+                atol: d.atol / 10.0,
+                ..d
+            }),
+            IntegratorChoice::Rk4 { .. } => dopri5(&p.integrator, 1e-7, 0.01),
         };
-        let max_step = match p.integrator {
-            IntegratorChoice::Dopri5(d) => d.max_step_s,
-            IntegratorChoice::Rk4 { step_s } => step_s,
-        };
-        let reference = RunParameters {
-            integrator: dopri5(tol / 10.0, max_step),
-            ..*p
-        };
+        let reference = RunParameters { integrator, ..*p };
         let road = case.terrain(case.seed())?;
         let (b, _) = case.run(&road.enveloped, &reference, false)?;
         let s = product.summary.as_ref().expect("at least one run");
@@ -397,6 +415,8 @@ pub fn run(a: Args) -> Result<()> {
     let per = |t: &Timing| {
         let st = t.stats.expect("at least one run").integrator;
         let attempted = st.steps + st.rejected;
+        // evaluations made by the steps themselves, without those at interpolated outputs
+        let stepping = st.rhs_evaluations - st.output_evaluations;
         json!({
             "terrain_ms": t.terrain_s * 1e3,
             "integration_ms": t.integration_s * 1e3,
@@ -407,8 +427,9 @@ pub fn run(a: Args) -> Result<()> {
             "steps": st.steps,
             "rejected_steps": st.rejected,
             "rhs_evaluations": st.rhs_evaluations,
-            "evaluations_per_step": st.rhs_evaluations as f64 / attempted.max(1) as f64,
-            "evaluations_per_accepted_step": st.rhs_evaluations as f64 / st.steps.max(1) as f64,
+            "output_evaluations": st.output_evaluations,
+            "evaluations_per_step": stepping as f64 / attempted.max(1) as f64,
+            "evaluations_per_accepted_step": stepping as f64 / st.steps.max(1) as f64,
             "ns_per_evaluation": t.integration_s * 1e9 / st.rhs_evaluations.max(1) as f64,
         })
     };
@@ -470,8 +491,9 @@ pub fn run(a: Args) -> Result<()> {
     row("accepted steps", &num("steps", 0));
     row("rejected steps", &num("rejected_steps", 0));
     row("evaluations", &num("rhs_evaluations", 0));
+    row("  of which at output times", &num("output_evaluations", 0));
     row(
-        "evaluations per accepted step",
+        "step evaluations per step",
         &num("evaluations_per_accepted_step", 2),
     );
     row("ns per evaluation", &num("ns_per_evaluation", 0));
@@ -498,7 +520,7 @@ fn curve(case: &Case, a: &Args) -> Result<()> {
     let p = &case.params;
     let road = case.terrain(case.seed())?;
     let reference = RunParameters {
-        integrator: dopri5(1e-9, 0.002),
+        integrator: dopri5(&p.integrator, 1e-9, 0.01),
         ..*p
     };
     let (r, _) = case.run(&road.enveloped, &reference, false)?;
@@ -508,9 +530,9 @@ fn curve(case: &Case, a: &Args) -> Result<()> {
         .map(|&h| IntegratorChoice::Rk4 { step_s: h })
         .collect();
     settings.extend(
-        [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+        [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
             .iter()
-            .map(|&t| dopri5(t, 0.002)),
+            .map(|&t| dopri5(&p.integrator, t, 0.01)),
     );
     let mut rows = Vec::new();
     if !a.json {
@@ -687,7 +709,9 @@ mod tests {
     /// The baseline is the same model: its statistics match the product's to rounding.
     #[test]
     fn naive_baseline_reproduces_the_product() {
-        let c = case(&["--duration", "4"]);
+        // fixed steps: on the default road adaptive runs that differ by rounding take different
+        // steps and then part
+        let c = case(&["--duration", "3", "--rk4-step", "0.0005"]);
         let product = time_variant(&c, 1, false, false).unwrap();
         let naive = time_variant(&c, 1, true, false).unwrap();
         let (p, n) = (product.summary.unwrap(), naive.summary.unwrap());
@@ -707,7 +731,7 @@ mod tests {
         let c = case(&["--tolerance", "1e-4", "--duration", "5"]);
         assert_eq!(c.params.duration_s, 5.0);
         assert!(
-            matches!(c.params.integrator, IntegratorChoice::Dopri5(p) if p.rtol == 1e-4 && p.atol == 1e-4)
+            matches!(c.params.integrator, IntegratorChoice::Dopri5(p) if p.rtol == 1e-4 && p.atol == 1e-5)
         );
         let c = case(&["--rk4-step", "0.001"]);
         assert_eq!(c.params.integrator, IntegratorChoice::Rk4 { step_s: 0.001 });

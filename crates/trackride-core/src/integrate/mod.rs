@@ -1,6 +1,7 @@
 //! Time integrators for `ẏ = f(t, y)` on fixed-size stack arrays: classic fixed-step RK4
-//! and adaptive Dormand–Prince 5(4). Both land exactly on requested output times and hand
-//! back f(t, y) there, so outputs need no extra right-hand-side evaluation.
+//! and adaptive Dormand–Prince 5(4). Through `Integrator::advance` both land exactly on
+//! requested times and hand back f(t, y) there; Dormand–Prince can also step freely and be
+//! read between steps by its continuous extension (`Dopri5::step`, `Dopri5::interpolate`).
 
 mod dopri5;
 mod rk4;
@@ -12,6 +13,11 @@ pub use rk4::Rk4;
 pub trait OdeSystem<const N: usize> {
     type Error;
     fn rhs(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), Self::Error>;
+    /// The non-smooth regime found by the last `rhs` call (e.g. which contacts are made), as
+    /// bits: `f` is smooth while it stays the same. Systems without switches keep the default.
+    fn regime(&self) -> u64 {
+        0
+    }
 }
 
 /// Counters for the performance report.
@@ -19,7 +25,10 @@ pub trait OdeSystem<const N: usize> {
 pub struct IntegratorStats {
     pub steps: u64,
     pub rejected: u64,
+    /// All right-hand-side evaluations, including `output_evaluations`.
     pub rhs_evaluations: u64,
+    /// Evaluations at output times between steps (interpolated states), part of the total.
+    pub output_evaluations: u64,
 }
 
 /// Why an integrator stopped.

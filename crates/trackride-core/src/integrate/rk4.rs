@@ -114,6 +114,7 @@ mod tests {
             atol: 1e-9,
             max_step_s: 0.002,
             min_step_s: 1e-12,
+            event_step_s: f64::INFINITY,
         };
         // the first interval holds the 1 ms starting step and its complement
         assert_eq!(steps_over(Dopri5::new(p), 1_000_000), 1_000_001);

@@ -36,12 +36,36 @@ pub fn params(duration_s: f64, integrator: IntegratorChoice) -> RunParameters {
     }
 }
 
+/// The scenario files' default integrator.
+pub fn default_integrator() -> IntegratorChoice {
+    trackride_core::scenario::IntegratorSpec::default()
+        .validate()
+        .expect("the default integrator settings are valid")
+}
+
+/// Dopri5 with both tolerances tenfold tighter than `i`'s.
+pub fn tighter(i: IntegratorChoice) -> IntegratorChoice {
+    match i {
+        IntegratorChoice::Dopri5(d) => {
+            IntegratorChoice::Dopri5(trackride_core::integrate::Dopri5Parameters {
+                rtol: d.rtol / 10.0,
+                atol: d.atol / 10.0,
+                ..d
+            })
+        }
+        IntegratorChoice::Rk4 { step_s } => IntegratorChoice::Rk4 {
+            step_s: step_s / 2.0,
+        },
+    }
+}
+
 pub fn dopri(rtol: f64) -> IntegratorChoice {
     IntegratorChoice::Dopri5(trackride_core::integrate::Dopri5Parameters {
         rtol,
         atol: rtol,
         max_step_s: 0.002,
         min_step_s: 1e-12,
+        event_step_s: f64::INFINITY,
     })
 }
 
