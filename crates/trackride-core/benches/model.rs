@@ -78,6 +78,7 @@ fn recorded() -> (Prepared, Vec<StateAndRoad>) {
             atol: 1e-6,
             max_step_s: 0.002,
             min_step_s: 1e-12,
+            ..Default::default()
         }),
     };
     let mut rec = Recorder::default();
@@ -98,6 +99,25 @@ fn rhs_arrow_recorded_states(b: Bencher) {
             .accelerations(black_box(y), black_box(road), &mut qdd, &mut out)
             .expect("in travel");
         black_box(&qdd);
+    });
+}
+
+/// As `rhs_arrow_recorded_states`, but each evaluation waits for the previous one's result
+/// (its state gets `0 · q̈`), as the stages of an integrator do: the latency, not the
+/// throughput, of an evaluation.
+#[divan::bench]
+fn rhs_arrow_chained(b: Bencher) {
+    let (p, states) = recorded();
+    let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
+    let mut i = 0;
+    b.bench_local(|| {
+        let (mut y, road) = states[i % states.len()];
+        i += 1;
+        y[0] += black_box(0.0) * qdd[DOF - 1];
+        p.model
+            .accelerations(black_box(&y), black_box(&road), &mut qdd, &mut out)
+            .expect("in travel");
+        black_box(&out);
     });
 }
 
@@ -144,6 +164,7 @@ fn simulate_5s_moderate_road(b: Bencher) {
             atol: 1e-6,
             max_step_s: 0.002,
             min_step_s: 1e-12,
+            ..Default::default()
         }),
     };
     b.bench_local(|| {

@@ -82,10 +82,23 @@ pub fn sin_cos_in_range(x: f64) -> bool {
 /// (sin x, cos x) for |x| ≤ 1e5, branch-free so a loop over stations pipelines.
 #[inline(always)]
 pub fn sin_cos_kernel(x: f64) -> (f64, f64) {
+    let (r, quadrant) = sin_cos_reduce(x);
+    sin_cos_reduced(r, quadrant)
+}
+
+/// Cody–Waite reduction x = q π/2 + r, |r| ≤ π/4 (with q's bits in the result's low word).
+#[inline(always)]
+pub fn sin_cos_reduce(x: f64) -> (f64, u64) {
     let shifted = x * std::f64::consts::FRAC_2_PI + ROUND_SHIFT;
     let q = shifted - ROUND_SHIFT;
     let quadrant = shifted.to_bits();
     let r = ((x - q * PIO2_1) - q * PIO2_2) - q * PIO2_3;
+    (r, quadrant)
+}
+
+/// (sin x, cos x) from `sin_cos_reduce(x)`.
+#[inline(always)]
+pub fn sin_cos_reduced(r: f64, quadrant: u64) -> (f64, f64) {
     let z = r * r;
     let s = r + r * z * estrin8(z, &SIN);
     let hz = 0.5 * z;
@@ -123,7 +136,7 @@ const ATANH: [f64; 12] = [
 
 /// Natural logarithm of a positive normal finite number.
 #[inline(always)]
-fn ln_normal(x: f64) -> f64 {
+pub fn ln_normal(x: f64) -> f64 {
     let bits = x.to_bits();
     let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
     let big = m > std::f64::consts::SQRT_2;
@@ -158,7 +171,7 @@ const EXP: [f64; 12] = [
 
 /// e^y for |y| ≤ 700.
 #[inline(always)]
-fn exp_moderate(y: f64) -> f64 {
+pub fn exp_moderate(y: f64) -> f64 {
     let shifted = y * std::f64::consts::LOG2_E + ROUND_SHIFT;
     let k = shifted - ROUND_SHIFT;
     let ki = (shifted.to_bits() as i64) - (ROUND_SHIFT.to_bits() as i64);
