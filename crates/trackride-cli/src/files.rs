@@ -126,12 +126,15 @@ impl AtomicFile {
     pub fn file(&mut self) -> &mut std::io::BufWriter<fs::File> {
         self.file.as_mut().expect("file is open until commit")
     }
+    /// Flush and rename. No fsync: the rename protects readers from a run that fails or is
+    /// killed, which is the point; forcing a 50 MB time series to disk would triple the wall
+    /// time of a run for protection against power loss only.
     pub fn commit(mut self) -> Result<()> {
         let f = self.file.take().expect("file is open until commit");
-        f.into_inner()
-            .map_err(|e| anyhow!("cannot write {}: {}", self.dest.display(), e.error()))?
-            .sync_all()
-            .ok();
+        drop(
+            f.into_inner()
+                .map_err(|e| anyhow!("cannot write {}: {}", self.dest.display(), e.error()))?,
+        );
         fs::rename(&self.tmp, &self.dest)
             .with_context(|| format!("cannot write {}", self.dest.display()))
     }

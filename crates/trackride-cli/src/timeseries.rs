@@ -1,6 +1,11 @@
 //! `timeseries.csv`: one row per output sample, streamed to disk as the run goes (memory
 //! stays flat), committed only when the run succeeds. Units: SI (m, rad, m/s², rad/s², N);
 //! gas pressures in bar gauge, as the column names say.
+//!
+//! Time and distance are written as the shortest text that reads back to the same f64; every
+//! other column as the shortest text of its nearest f32 (about 7 significant digits: 0.01 N on
+//! a 100 kN force), which halves the file and its formatting time. The summary and the
+//! comfort analysis use the full values.
 
 use crate::files::AtomicFile;
 use anyhow::{Context, Result, anyhow};
@@ -128,7 +133,13 @@ fn write_batches(
                 if i > 0 {
                     line.push(b',');
                 }
-                line.extend_from_slice(b.format(x).as_bytes());
+                // t and distance in full; the responses in single precision (module doc)
+                let text = if i < 2 {
+                    b.format(x)
+                } else {
+                    b.format(x as f32)
+                };
+                line.extend_from_slice(text.as_bytes());
             }
             line.push(b'\n');
             file.file().write_all(&line)?;
@@ -214,10 +225,16 @@ mod tests {
             let x = i as f64;
             assert_eq!(v[0], x / 500.0);
             assert_eq!(v[2], x);
-            assert_eq!(v[8], 1.0 / (x + 3.0), "round trip is exact");
-            assert_eq!(v[10 + STATIONS], x * 3.0);
+            let single = |v: f64| v as f32 as f64;
+            assert_eq!(
+                v[8] as f32,
+                (1.0 / (x + 3.0)) as f32,
+                "the f32 round trip is exact"
+            );
+            assert!((v[8] - 1.0 / (x + 3.0)).abs() <= 1e-7 * v[8].abs());
+            assert_eq!(single(v[10 + STATIONS]), single(x * 3.0));
             assert_eq!(v[10 + 2 * STATIONS], 20.0);
-            assert_eq!(v[COLUMNS - 1], x * 1e-7);
+            assert_eq!(v[COLUMNS - 1] as f32, (x * 1e-7) as f32);
         }
     }
 

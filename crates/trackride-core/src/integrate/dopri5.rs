@@ -146,12 +146,10 @@ impl<const N: usize> Dopri5<N> {
             ($out:expr, $c:expr, $($a:expr, $kk:expr),+) => {
                 for j in 0..N { tmp[j] = y[j] + h * (0.0 $(+ $a * $kk[j])+); }
                 self.stats.rhs_evaluations += 1;
-                let mut kout = [0.0; N];
-                if let Err(e) = sys.rhs(t + $c * h, &tmp, &mut kout) {
+                if let Err(e) = sys.rhs(t + $c * h, &tmp, &mut self.k[$out]) {
                     self.reject_failed_stage(h).map_err(|()| IntegrationError::System(e))?;
                     return Ok(Attempt::Rejected);
                 }
-                self.k[$out] = kout;
             };
         }
         stage!(0, C2, A21, k1);
@@ -173,13 +171,11 @@ impl<const N: usize> Dopri5<N> {
             return Err(IntegrationError::NonFinite { t: t_new, index });
         }
         self.stats.rhs_evaluations += 1;
-        let mut k7 = [0.0; N];
-        if let Err(e) = sys.rhs(t_new, &self.y_new, &mut k7) {
+        if let Err(e) = sys.rhs(t_new, &self.y_new, &mut self.k[5]) {
             self.reject_failed_stage(h)
                 .map_err(|()| IntegrationError::System(e))?;
             return Ok(Attempt::Rejected);
         }
-        self.k[5] = k7;
         let regime = sys.regime();
         if self.regime != Some(regime) && h > p.event_step_s {
             self.h = p.event_step_s;
