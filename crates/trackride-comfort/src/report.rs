@@ -61,6 +61,9 @@ pub struct ComfortReport {
 
 /// Everything for a vertical acceleration `acc_m_s2` (m/s²) at the seat/driver.
 ///
+/// Beyond the record itself it needs work space that does not grow with the record's length
+/// (a few MiB; the filters and the spectrum run one after the other).
+///
 /// Bands run from 0.5 Hz (or the lowest band the record resolves) to 80 Hz (or the highest
 /// band below Nyquist); the FDP verdict covers the bands present in 1-80 Hz, and `notes` says
 /// when that is less than 1-80 Hz. Needs the 1 Hz band: at least 4.4 s of record, fs ≥ 2.3 Hz.
@@ -74,11 +77,12 @@ pub fn vertical_comfort(acc_m_s2: &[f64], fs_hz: f64) -> Result<ComfortReport, S
     notes.extend(band_notes);
     let bands = third_octave_bands(acc_m_s2, fs_hz, band_lo.fc_hz, band_hi.fc_hz)?;
 
-    let weighted = iso2631::weight(acc_m_s2, fs_hz, Weighting::Wk)?;
-    let aw_wk = iso2631::weighted_rms(&weighted);
-    let vdv = iso2631::vdv(&weighted, fs_hz);
-    let mtvv = iso2631::mtvv(&weighted, fs_hz);
-    let crest_factor = iso2631::crest_factor(&weighted);
+    // Streamed: the weighted signal is never stored.
+    let weighted = iso2631::weighted_stats(acc_m_s2, fs_hz, Weighting::Wk)?;
+    let aw_wk = weighted.rms();
+    let vdv = weighted.vdv();
+    let mtvv = weighted.mtvv();
+    let crest_factor = weighted.crest_factor();
     let basic_method = iso2631::basic_method_sufficient(crest_factor, aw_wk, mtvv, vdv, duration_s);
     let verdict = fdp::exposure(&bands);
 

@@ -121,15 +121,15 @@ pub fn read_column<R: Read>(
         };
         let (t, t_text) = cell(ti, time_column)?;
         let (v, _) = cell(vi, column)?;
-        if let Some(&prev) = times.last() {
-            if t <= prev {
-                return Err(SamplesError::NonIncreasingTime {
-                    line,
-                    column: time_column.to_string(),
-                    previous_s: prev,
-                    time_s: t,
-                });
-            }
+        if let Some(&prev) = times.last()
+            && t <= prev
+        {
+            return Err(SamplesError::NonIncreasingTime {
+                line,
+                column: time_column.to_string(),
+                previous_s: prev,
+                time_s: t,
+            });
         }
         times.push(t);
         quanta.push(printed_resolution(t_text));

@@ -5,6 +5,7 @@
 use std::f64::consts::{PI, SQRT_2};
 
 use trackride_comfort::SignalError;
+use trackride_comfort::absorbed_power::{M_PER_FT, absorbed_power_response};
 use trackride_comfort::iso2631::{ComfortReaction, Weighting};
 use trackride_comfort::report::vertical_comfort;
 
@@ -36,6 +37,39 @@ fn sine_report_has_closed_form_values() {
     assert_eq!(r.third_octave.len(), 23); // 0.5 … 80 Hz
     assert!(r.notes.is_empty());
     assert!(r.to_text().contains("fairly uncomfortable"));
+}
+
+/// Ten minutes at 500 Hz (300 000 samples) takes the block-wise filters and the spectrum in
+/// pieces; the values keep their closed forms: the sine sits on a bin, so its band holds exactly
+/// its RMS and the others nothing, and the weighted values carry only the start-up transient.
+#[test]
+fn long_record_report_has_closed_form_values() {
+    let (a, f, fs, t) = (1.0, 5.0, 500.0, 600.0);
+    let x = sine(a, f, fs, t);
+    assert!(x.len() > 1 << 16);
+    let r = vertical_comfort(&x, fs).unwrap();
+    let wk = Weighting::Wk.magnitude(f);
+    let aw = wk * a / SQRT_2;
+    assert!((r.aw_wk / aw - 1.0).abs() < 5e-4, "{} vs {aw}", r.aw_wk);
+    let vdv = (3.0 * t / 8.0).powf(0.25) * a * wk;
+    assert!((r.vdv / vdv - 1.0).abs() < 2e-4, "{} vs {vdv}", r.vdv);
+    // The largest 1 s window and the peak fall in the start-up transient.
+    assert!((r.mtvv / aw - 1.0).abs() < 1e-2);
+    assert!((r.crest_factor / SQRT_2 - 1.0).abs() < 0.05);
+    let band = r
+        .third_octave
+        .iter()
+        .find(|b| (b.fc_hz - 5.01).abs() < 0.01)
+        .unwrap();
+    assert!((band.rms - a / SQRT_2).abs() < 1e-12, "{}", band.rms);
+    let others: f64 = r.third_octave.iter().map(|b| b.rms * b.rms).sum::<f64>() - band.rms.powi(2);
+    assert!(others.abs() < 1e-20, "{others:e}");
+    let power = absorbed_power_response(f).norm_sqr() * (a / M_PER_FT).powi(2) / 2.0;
+    assert!(
+        (r.absorbed_power_w / power - 1.0).abs() < 5e-4,
+        "{} vs {power}",
+        r.absorbed_power_w
+    );
 }
 
 #[test]

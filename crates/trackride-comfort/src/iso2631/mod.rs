@@ -12,6 +12,6 @@ pub use basic_method::{
     basic_method_sufficient,
 };
 pub use comfort::{COMFORT_LOWER_BOUNDS_M_S2, ComfortReaction, comfort_reaction};
-pub use metrics::{MTVV_INTEGRATION_TIME_S, crest_factor, mtvv, vdv, weighted_rms};
+pub use metrics::{MTVV_INTEGRATION_TIME_S, WeightedStats, crest_factor, mtvv, vdv, weighted_rms};
 pub use total_value::{K_COMFORT_SEAT, K_HEALTH_SEATED, total_value};
-pub use weighting::{Weighting, WeightingParameters, weight};
+pub use weighting::{Weighting, WeightingParameters, weight, weighted_stats};

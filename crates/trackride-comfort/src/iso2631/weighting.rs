@@ -4,8 +4,9 @@ use std::f64::consts::{PI, SQRT_2};
 
 use realfft::num_complex::Complex;
 
+use super::metrics::WeightedStats;
 use crate::error::{SignalError, check_signal};
-use crate::frequency_filter;
+use crate::frequency_filter::{self, Analogue};
 
 /// A frequency weighting of ISO 2631-1 (Table 3; transfer functions of ISO 8041-1 Table 2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -111,6 +112,34 @@ impl Weighting {
         };
         h_h * h_l * h_t * h_s
     }
+
+    /// Smallest decay rate `|Re p|` (1/s) over the poles of `H(s)`: the Butterworth stages'
+    /// `ω/√2` and each second-order denominator's slower root. Sets how long the impulse
+    /// response lasts (0.4 Hz high-pass: 1.78/s for Wk and Wd; 0.08 Hz: 0.36/s for Wf).
+    pub(crate) fn slowest_decay_per_s(&self) -> f64 {
+        let p = self.parameters();
+        let w = |f: f64| 2.0 * PI * f;
+        // Roots of 1 + s/(qω) + s²/ω²: −ω/(2q) (1 ∓ √(1 − 4q²)), real when q ≤ ½.
+        let second_order = |f: f64, q: f64| {
+            if f.is_finite() {
+                w(f) / (2.0 * q) * (1.0 - (1.0 - 4.0 * q * q).max(0.0).sqrt())
+            } else {
+                f64::INFINITY
+            }
+        };
+        (w(p.f1_hz) / SQRT_2)
+            .min(w(p.f2_hz) / SQRT_2)
+            .min(second_order(p.f4_hz, p.q4))
+            .min(second_order(p.f6_hz, p.q6))
+    }
+
+    /// The weighting as a filter for `frequency_filter`.
+    fn analogue(self) -> Analogue<impl Fn(f64) -> Complex<f64>> {
+        Analogue {
+            response: move |f| self.transfer(f),
+            slowest_decay_per_s: self.slowest_decay_per_s(),
+        }
+    }
 }
 
 impl std::fmt::Display for Weighting {
@@ -126,13 +155,22 @@ impl std::fmt::Display for Weighting {
 /// Weighted time history of `x` (sampled at `fs_hz`) through `w`, exactly.
 ///
 /// Applied in the frequency domain (see the crate's `frequency_filter`): the analogue `H(j2πf)`
-/// multiplies each bin of the signal zero-padded to a power of two ≥ 2N, so the output is the
-/// weighting filter's response starting at rest with no wrap-around and no bilinear warping.
-/// The first seconds carry the filter's start-up transient (time constant ≈ 0.6 s for Wk and
-/// Wd, ≈ 3 s for Wf), as with any instrument.
+/// weights every frequency up to Nyquist exactly, so the output is the weighting filter's
+/// response starting at rest with no wrap-around and no bilinear warping; long records are
+/// filtered block-wise with the same result. The first seconds carry the filter's start-up
+/// transient (time constant ≈ 0.6 s for Wk and Wd, ≈ 3 s for Wf), as with any instrument.
 pub fn weight(x: &[f64], fs_hz: f64, w: Weighting) -> Result<Vec<f64>, SignalError> {
     check_signal(x, fs_hz, 2, "weight")?;
-    Ok(frequency_filter::filter(x, fs_hz, |f| w.transfer(f)))
+    Ok(frequency_filter::filter(x, fs_hz, &w.analogue()))
+}
+
+/// a_w, VDV, MTVV and crest factor of `x` weighted by `w` (as [`weight`]), accumulated while the
+/// weighted signal streams past instead of from a stored copy of it.
+pub fn weighted_stats(x: &[f64], fs_hz: f64, w: Weighting) -> Result<WeightedStats, SignalError> {
+    check_signal(x, fs_hz, 2, "weighted_stats")?;
+    let mut stats = WeightedStats::new(fs_hz);
+    frequency_filter::filter_chunks(x, fs_hz, &w.analogue(), |v| v, |y| stats.extend(y));
+    Ok(stats)
 }
 
 #[cfg(test)]
@@ -177,7 +215,33 @@ mod tests {
     }
 
     #[test]
+    fn slowest_decay_is_the_high_pass_for_wk_and_wd() {
+        let high_pass = 2.0 * PI * 0.4 / SQRT_2;
+        assert!((Weighting::Wk.slowest_decay_per_s() - high_pass).abs() < 1e-12);
+        assert!((Weighting::Wd.slowest_decay_per_s() - high_pass).abs() < 1e-12);
+        // Wf: the 0.08 Hz high-pass (0.355/s) is slower than the 0.1 Hz, Q 0.8 pole (0.393/s).
+        assert!((Weighting::Wf.slowest_decay_per_s() - 2.0 * PI * 0.08 / SQRT_2).abs() < 1e-12);
+    }
+
+    /// The streamed values are those of the stored weighted signal, to the bit.
+    #[test]
+    fn weighted_stats_equal_the_slice_metrics() {
+        let x: Vec<f64> = (0..7000)
+            .map(|i| ((i * 7919) % 997) as f64 / 500.0 - 1.0 + (i as f64 * 0.05).sin())
+            .collect();
+        let fs = 200.0;
+        let y = weight(&x, fs, Weighting::Wk).unwrap();
+        let s = weighted_stats(&x, fs, Weighting::Wk).unwrap();
+        assert_eq!(s.len(), x.len());
+        assert_eq!(s.rms(), super::super::weighted_rms(&y));
+        assert_eq!(s.vdv(), super::super::vdv(&y, fs));
+        assert_eq!(s.mtvv(), super::super::mtvv(&y, fs));
+        assert_eq!(s.crest_factor(), super::super::crest_factor(&y));
+    }
+
+    #[test]
     fn rejects_bad_input() {
+        assert!(weighted_stats(&[1.0], 100.0, Weighting::Wk).is_err());
         assert!(weight(&[1.0], 100.0, Weighting::Wk).is_err());
         assert!(weight(&[1.0, 2.0], f64::NAN, Weighting::Wk).is_err());
         assert!(matches!(

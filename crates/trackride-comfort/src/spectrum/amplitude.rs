@@ -26,7 +26,7 @@ pub fn amplitude_spectrum(x: &[f64], fs_hz: f64) -> Result<Spectrum, SignalError
         .iter()
         .enumerate()
         .map(|(k, b)| {
-            let one_sided = if k == 0 || (n % 2 == 0 && k == last) {
+            let one_sided = if k == 0 || (n.is_multiple_of(2) && k == last) {
                 1.0
             } else {
                 2.0

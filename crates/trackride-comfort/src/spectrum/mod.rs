@@ -1,6 +1,7 @@
 //! Spectra of sampled signals: Welch PSD, FFT amplitude spectrum, one-third-octave bands.
 
 mod amplitude;
+mod periodogram;
 mod third_octave;
 mod welch;
 

@@ -1,6 +1,6 @@
 //! One-third-octave band RMS (IEC 61260-1 base-10 bands, MODEL.md §7).
 
-use super::amplitude::forward_fft;
+use super::periodogram::range_powers;
 use crate::error::{SignalError, check_signal};
 
 /// One one-third-octave band and the RMS of the signal inside it.
@@ -43,7 +43,9 @@ pub(crate) fn band_index(f_hz: f64) -> i32 {
 /// `f_min_hz` and `f_max_hz` are rounded to the nearest band (0.5 → the 0.501 Hz band, 80 → the
 /// 79.4 Hz band). The whole signal is transformed once (rectangular window, no padding); each
 /// one-sided bin's power `2|X[k]|²/N²` (DC and Nyquist `|X[k]|²/N²`) is added to the band with
-/// `f_lo ≤ f_k < f_hi`, so Σ rms² over the bands ≤ the mean square (Parseval). Errors if the top
+/// `f_lo ≤ f_k < f_hi`, so Σ rms² over the bands ≤ the mean square (Parseval). Long records are
+/// transformed in pieces, never holding the whole spectrum (≈ 1 MiB of work space for up to
+/// 4 M samples, see `periodogram`). Errors if the top
 /// band's upper edge passes Nyquist, or the bottom band is narrower than the bin spacing `fs/N`
 /// (the signal is too short to resolve it).
 pub fn third_octave_bands(
@@ -89,16 +91,6 @@ pub fn third_octave_bands(
         });
     }
 
-    let bins = forward_fft(x);
-    let last = bins.len() - 1;
-    let bin_power = |k: usize| {
-        let one_sided = if k == 0 || (n % 2 == 0 && k == last) {
-            1.0
-        } else {
-            2.0
-        };
-        one_sided * bins[k].norm_sqr() / (n as f64 * n as f64)
-    };
     // First bin at or above `f_hz`.
     let first_bin_at = |f_hz: f64| {
         let mut k = (f_hz / df_hz).ceil() as usize;
@@ -110,18 +102,15 @@ pub fn third_octave_bands(
         }
         k
     };
-
-    Ok((n_lo..=n_hi)
-        .map(|i| {
-            let mut band = Band::nominal(i);
-            let (k_lo, k_hi) = (first_bin_at(band.f_lo_hz), first_bin_at(band.f_hi_hz));
-            band.rms = (k_lo..k_hi.min(last + 1))
-                .map(bin_power)
-                .sum::<f64>()
-                .sqrt();
-            band
-        })
-        .collect())
+    let mut bands: Vec<Band> = (n_lo..=n_hi).map(Band::nominal).collect();
+    let ranges: Vec<(usize, usize)> = bands
+        .iter()
+        .map(|b| (first_bin_at(b.f_lo_hz), first_bin_at(b.f_hi_hz)))
+        .collect();
+    for (band, power) in bands.iter_mut().zip(range_powers(x, &ranges)) {
+        band.rms = power.sqrt();
+    }
+    Ok(bands)
 }
 
 #[cfg(test)]

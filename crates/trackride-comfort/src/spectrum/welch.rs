@@ -87,7 +87,7 @@ pub fn welch(x: &[f64], fs_hz: f64, segment_len: usize) -> Result<Psd, SignalErr
         .iter()
         .enumerate()
         .map(|(k, &p)| {
-            let one_sided = if k == 0 || (n % 2 == 0 && k == last) {
+            let one_sided = if k == 0 || (n.is_multiple_of(2) && k == last) {
                 1.0
             } else {
                 2.0
