@@ -219,23 +219,22 @@ impl Study {
                 ));
             }
         }
-        if spec.combine == Combine::Zip {
-            if let Some(bad) = parameters
+        if spec.combine == Combine::Zip
+            && let Some(bad) = parameters
                 .iter()
                 .position(|p| p.levels.len() != parameters[0].levels.len())
-            {
-                return Err(StudyError::invalid(
-                    file,
-                    format!("parameter[{bad}]"),
-                    format!(
-                        "combine = \"zip\" needs equal counts: {} has {} values, {} has {}",
-                        parameters[0].name,
-                        parameters[0].levels.len(),
-                        parameters[bad].name,
-                        parameters[bad].levels.len()
-                    ),
-                ));
-            }
+        {
+            return Err(StudyError::invalid(
+                file,
+                format!("parameter[{bad}]"),
+                format!(
+                    "combine = \"zip\" needs equal counts: {} has {} values, {} has {}",
+                    parameters[0].name,
+                    parameters[0].levels.len(),
+                    parameters[bad].name,
+                    parameters[bad].levels.len()
+                ),
+            ));
         }
         let seeds = match (&spec.seeds, spec.seed_count) {
             (Some(_), Some(_)) => {

@@ -136,14 +136,14 @@ pub fn read_csv<R: Read>(r: R) -> Result<Profile, MeasuredError> {
             Ok(value)
         };
         let d = cell(Column::Distance)?;
-        if let Some(&previous_m) = distance.last() {
-            if d <= previous_m {
-                let kind = MeasuredErrorKind::NotIncreasing {
-                    previous_m,
-                    value_m: d,
-                };
-                return Err(MeasuredError::at(line, Some(Column::Distance), kind));
-            }
+        if let Some(&previous_m) = distance.last()
+            && d <= previous_m
+        {
+            let kind = MeasuredErrorKind::NotIncreasing {
+                previous_m,
+                value_m: d,
+            };
+            return Err(MeasuredError::at(line, Some(Column::Distance), kind));
         }
         left.push(cell(Column::Left)?);
         right.push(cell(Column::Right)?);

@@ -244,13 +244,13 @@ impl Terrain {
                 format!("must be non-negative and finite (got {})", self.ramp_m),
             );
         }
-        if let Tracks::Coherent { coherence } = self.tracks {
-            if !(0.0..=1.0).contains(&coherence) {
-                return bad(
-                    "tracks.coherence",
-                    format!("must lie in [0, 1] (got {coherence})"),
-                );
-            }
+        if let Tracks::Coherent { coherence } = self.tracks
+            && !(0.0..=1.0).contains(&coherence)
+        {
+            return bad(
+                "tracks.coherence",
+                format!("must lie in [0, 1] (got {coherence})"),
+            );
         }
         match self.roughness {
             Roughness::Flat | Roughness::Measured { .. } => {}

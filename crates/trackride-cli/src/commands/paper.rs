@@ -119,10 +119,10 @@ pub fn run(a: Args) -> Result<()> {
     if a.seeds == 0 {
         return Err(anyhow!("--seeds: must be at least 1"));
     }
-    if let Some(d) = a.duration {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(anyhow!("--duration: must be a positive number, got {d}"));
-        }
+    if let Some(d) = a.duration
+        && !(d.is_finite() && d > 0.0)
+    {
+        return Err(anyhow!("--duration: must be a positive number, got {d}"));
     }
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from("out/paper"));
     let mut report = serde_json::Map::new();
