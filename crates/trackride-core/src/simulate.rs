@@ -249,6 +249,12 @@ fn state_name(i: usize) -> String {
     }
 }
 
+impl SimulationError {
+    fn from_system(e: Exhausted) -> Self {
+        SimulationError::from(IntegrationError::System(e))
+    }
+}
+
 impl From<IntegrationError<Exhausted>> for SimulationError {
     fn from(e: IntegrationError<Exhausted>) -> Self {
         match e {
@@ -357,7 +363,7 @@ fn drive<F: Formulation + ?Sized>(
 ) -> Result<RunStats, SimulationError> {
     let mut dy = [0.0; STATE];
     sys.rhs(0.0, &y, &mut dy)
-        .map_err(|e| SimulationError::from(IntegrationError::System(e)))?;
+        .map_err(SimulationError::from_system)?;
     observer.observe(&sys.sample(0.0, &y));
     let n_out = (duration_s * rate_hz).round() as u64;
     let integrator = match integrator {
@@ -431,7 +437,7 @@ fn march_dense<F: Formulation + ?Sized>(
             if t_out == t_new {
                 if !holds_step_end {
                     sys.rhs(t_out, &y, &mut dy_out)
-                        .map_err(|e| SimulationError::from(IntegrationError::System(e)))?;
+                        .map_err(SimulationError::from_system)?;
                     sample_evaluations += 1;
                 }
                 observer.observe(&sys.sample(t_out, &y));
@@ -439,7 +445,7 @@ fn march_dense<F: Formulation + ?Sized>(
                 holds_step_end = false;
                 int.interpolate(t_out, &mut y_out);
                 sys.rhs(t_out, &y_out, &mut dy_out)
-                    .map_err(|e| SimulationError::from(IntegrationError::System(e)))?;
+                    .map_err(SimulationError::from_system)?;
                 sample_evaluations += 1;
                 observer.observe(&sys.sample(t_out, &y_out));
             }

@@ -396,11 +396,7 @@ pub fn run(a: Args) -> Result<()> {
     let accuracy = if a.accuracy {
         // both tolerances tenfold tighter; RK4 against Dopri5 at 1e-7
         let integrator = match p.integrator {
-            IntegratorChoice::Dopri5(d) => IntegratorChoice::Dopri5(Dopri5Parameters {
-                rtol: d.rtol / 10.0,
-                atol: d.atol / 10.0,
-                ..d
-            }),
+            IntegratorChoice::Dopri5(d) => IntegratorChoice::Dopri5(d.tightened(10.0)),
             IntegratorChoice::Rk4 { .. } => dopri5(&p.integrator, 1e-7, 0.01),
         };
         let reference = RunParameters { integrator, ..*p };

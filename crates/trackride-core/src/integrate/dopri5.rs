@@ -113,6 +113,17 @@ enum Attempt {
     Rejected,
 }
 
+impl Dopri5Parameters {
+    /// Both tolerances divided by `factor` (the reference of a convergence check).
+    pub fn tightened(self, factor: f64) -> Self {
+        Dopri5Parameters {
+            rtol: self.rtol / factor,
+            atol: self.atol / factor,
+            ..self
+        }
+    }
+}
+
 impl<const N: usize> Dopri5<N> {
     /// A stage the system could not evaluate rejects the step: retry at a quarter of it,
     /// or give up (`Err`) when that would fall below the minimum step.
@@ -120,10 +131,16 @@ impl<const N: usize> Dopri5<N> {
         if h * 0.25 < self.parameters.min_step_s {
             return Err(());
         }
-        self.h = h * 0.25;
+        self.reject(h * 0.25);
+        Ok(())
+    }
+
+    /// A rejected attempt: retry at `h_next`.
+    fn reject(&mut self, h_next: f64) -> Attempt {
+        self.h = h_next;
         self.stats.rejected += 1;
         self.rejected_last = true;
-        Ok(())
+        Attempt::Rejected
     }
 
     /// Try one step of length `h` from (t, y) with k1 = f(t, y); `t_new` is t + h, passed in
@@ -161,12 +178,11 @@ impl<const N: usize> Dopri5<N> {
         stage!(
             4, 1.0, A61, k1, A62, self.k[0], A63, self.k[1], A64, self.k[2], A65, self.k[3]
         );
-        let [k2, k3, k4, k5, k6, _] = &self.k;
+        let [_, k3, k4, k5, k6, _] = &self.k;
         for j in 0..N {
             self.y_new[j] =
                 y[j] + h * (B1 * k1[j] + B3 * k3[j] + B4 * k4[j] + B5 * k5[j] + B6 * k6[j]);
         }
-        let _ = k2;
         if let Some(index) = first_non_finite(&self.y_new) {
             return Err(IntegrationError::NonFinite { t: t_new, index });
         }
@@ -178,10 +194,7 @@ impl<const N: usize> Dopri5<N> {
         }
         let regime = sys.regime();
         if self.regime != Some(regime) && h > p.event_step_s {
-            self.h = p.event_step_s;
-            self.stats.rejected += 1;
-            self.rejected_last = true;
-            return Ok(Attempt::Rejected);
+            return Ok(self.reject(p.event_step_s));
         }
         let [_, k3, k4, k5, k6, k7] = &self.k;
         let mut sum = 0.0;
@@ -204,32 +217,21 @@ impl<const N: usize> Dopri5<N> {
             self.stats.steps += 1;
             Ok(Attempt::Accepted)
         } else {
-            self.h = h * (0.9 * err.powf(-0.2)).max(0.2);
-            self.stats.rejected += 1;
-            self.rejected_last = true;
-            Ok(Attempt::Rejected)
+            Ok(self.reject(h * (0.9 * err.powf(-0.2)).max(0.2)))
         }
     }
 
-    /// Before the first step: the regime at the start, from one evaluation.
-    fn start_regime<S: OdeSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        t: f64,
-        y: &[f64; N],
-    ) -> Result<(), IntegrationError<S::Error>> {
+    /// Before the first step: the regime at the start, from the caller's evaluation of k1.
+    fn start_regime<S: OdeSystem<N>>(&mut self, sys: &S) {
         if self.regime.is_none() {
-            let mut f = [0.0; N];
-            sys.rhs(t, y, &mut f).map_err(IntegrationError::System)?;
-            self.stats.rhs_evaluations += 1;
             self.regime = Some(sys.regime());
         }
-        Ok(())
     }
 
     /// One accepted step from (t, y), k1 = f(t, y), of the controller's length but ending no
     /// later than `t_stop`; returns the new time, with y and k1 updated. The step can then be
-    /// read anywhere inside by `interpolate`.
+    /// read anywhere inside by `interpolate`. On entry the system's last evaluation is k1's
+    /// (its regime starts the first step), as on return.
     pub fn step<S: OdeSystem<N>>(
         &mut self,
         sys: &mut S,
@@ -239,7 +241,7 @@ impl<const N: usize> Dopri5<N> {
         k1: &mut [f64; N],
     ) -> Result<f64, IntegrationError<S::Error>> {
         let p = self.parameters;
-        self.start_regime(sys, t, y)?;
+        self.start_regime(sys);
         loop {
             let remaining = t_stop - t;
             let proposed = self.h.min(p.max_step_s);
@@ -261,8 +263,7 @@ impl<const N: usize> Dopri5<N> {
                     // a step cut short to land on the stop leaves the proposal as it was
                     self.h = proposal;
                 }
-                let [k2, k3, k4, k5, k6, k7] = &self.k;
-                let _ = k2;
+                let [_, k3, k4, k5, k6, k7] = &self.k;
                 for j in 0..N {
                     let dy = self.y_new[j] - y[j];
                     let bspl = h * k1[j] - dy;
@@ -308,7 +309,7 @@ impl<const N: usize> Integrator<N> for Dopri5<N> {
         k1: &mut [f64; N],
     ) -> Result<(), IntegrationError<S::Error>> {
         let p = self.parameters;
-        self.start_regime(sys, t, y)?;
+        self.start_regime(sys);
         let mut stepped = false;
         while t < t_end {
             let remaining = t_end - t;

@@ -44,8 +44,9 @@ pub enum IntegrationError<E> {
 
 /// One integrator, advanced from output time to output time.
 pub trait Integrator<const N: usize> {
-    /// Advance `y` (with `dy` = f(t, y) on entry) from `t` to exactly `t_end`; on return
-    /// `dy` = f(t_end, y) and the system's last evaluation was at (t_end, y).
+    /// Advance `y` (with `dy` = f(t, y) on entry, the system's last evaluation) from `t` to
+    /// exactly `t_end`; on return `dy` = f(t_end, y) and the system's last evaluation was at
+    /// (t_end, y).
     fn advance<S: OdeSystem<N>>(
         &mut self,
         sys: &mut S,

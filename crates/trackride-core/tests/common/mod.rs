@@ -46,13 +46,7 @@ pub fn default_integrator() -> IntegratorChoice {
 /// Dopri5 with both tolerances tenfold tighter than `i`'s.
 pub fn tighter(i: IntegratorChoice) -> IntegratorChoice {
     match i {
-        IntegratorChoice::Dopri5(d) => {
-            IntegratorChoice::Dopri5(trackride_core::integrate::Dopri5Parameters {
-                rtol: d.rtol / 10.0,
-                atol: d.atol / 10.0,
-                ..d
-            })
-        }
+        IntegratorChoice::Dopri5(d) => IntegratorChoice::Dopri5(d.tightened(10.0)),
         IntegratorChoice::Rk4 { step_s } => IntegratorChoice::Rk4 {
             step_s: step_s / 2.0,
         },
