@@ -3,6 +3,7 @@
 
 mod charts;
 mod commands;
+mod decimal;
 mod files;
 mod loading;
 mod timeseries;

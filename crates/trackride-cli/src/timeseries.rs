@@ -2,11 +2,14 @@
 //! stays flat), committed only when the run succeeds. Units: SI (m, rad, m/s², rad/s², N);
 //! gas pressures in bar gauge, as the column names say.
 //!
-//! Time and distance are written as the shortest text that reads back to the same f64; every
-//! other column as the shortest text of its nearest f32 (about 7 significant digits: 0.01 N on
-//! a 100 kN force), which halves the file and its formatting time. The summary and the
-//! comfort analysis use the full values.
+//! Time and distance are written as the shortest text that reads back to the same f64, so a
+//! row can be found by its exact time; every other column to 7 significant digits (`%.7g`,
+//! error at most 5e-7 of the value, 0.05 N on a 100 kN force: far below the 1e-3 tolerance of
+//! the integration and about single precision), which keeps the file half the size of full
+//! precision and formats about 5 times faster than the shortest round-trip text (`decimal`).
+//! The summary and the comfort analysis use the full values.
 
+use crate::decimal;
 use crate::files::AtomicFile;
 use anyhow::{Context, Result, anyhow};
 use std::io::Write;
@@ -50,11 +53,15 @@ const COLUMNS: usize = 10 + 4 * STATIONS;
 const BATCH_ROWS: usize = 512;
 /// Batches in flight: bounds the memory however long the run.
 const BATCHES_IN_FLIGHT: usize = 4;
+/// Longest text of `t` or `distance` (ryu's f64 text, e.g. `-1.2345678901234567e-308`).
+const EXACT_LONGEST: usize = 24;
+/// Bytes a row of text may take, with its separators and the room `decimal::write_list` needs.
+const ROW_BYTES: usize = 2 * (EXACT_LONGEST + 1) + decimal::list_bytes(COLUMNS - 2);
 
 /// Streams samples to a CSV file. The simulation thread only copies each sample's numbers into
-/// a batch; a writer thread formats them (ryu, shortest round-trip) and writes, so formatting
-/// runs beside the integration instead of after it. Batches are recycled: no allocation per
-/// row and memory bounded by `BATCHES_IN_FLIGHT`.
+/// a batch; a writer thread formats them (module doc) and writes each batch as one block, so
+/// formatting runs beside the integration instead of after it. Batches are recycled: no
+/// allocation per row and memory bounded by `BATCHES_IN_FLIGHT`.
 pub struct TimeseriesCsv {
     batch: Vec<f64>,
     full: Option<SyncSender<Vec<f64>>>,
@@ -124,30 +131,39 @@ fn write_batches(
     batches: Receiver<Vec<f64>>,
     recycle: SyncSender<Vec<f64>>,
 ) -> std::io::Result<AtomicFile> {
-    let mut b = ryu::Buffer::new();
-    let mut line = Vec::with_capacity(64 * COLUMNS);
+    let mut exact = ryu::Buffer::new();
+    let mut text = vec![0; BATCH_ROWS * ROW_BYTES];
+    // whole batches go straight to the file, past the (then empty) buffer: one copy less
+    file.file().flush()?;
     for mut batch in batches {
-        for row in batch.chunks_exact(COLUMNS) {
-            line.clear();
-            for (i, &x) in row.iter().enumerate() {
-                if i > 0 {
-                    line.push(b',');
-                }
-                // t and distance in full; the responses in single precision (module doc)
-                let text = if i < 2 {
-                    b.format(x)
-                } else {
-                    b.format(x as f32)
-                };
-                line.extend_from_slice(text.as_bytes());
-            }
-            line.push(b'\n');
-            file.file().write_all(&line)?;
-        }
+        let len = format_rows(&batch, &mut text, &mut exact);
+        file.file().get_mut().write_all(&text[..len])?;
         batch.clear();
         let _ = recycle.try_send(batch);
     }
     Ok(file)
+}
+
+/// Formats whole rows of `values` as CSV lines into `text` (grown if needed) and returns the
+/// length of the text.
+fn format_rows(values: &[f64], text: &mut Vec<u8>, exact: &mut ryu::Buffer) -> usize {
+    let rows = values.len() / COLUMNS;
+    if text.len() < rows * ROW_BYTES {
+        text.resize(rows * ROW_BYTES, 0);
+    }
+    let mut pos = 0;
+    for row in values.chunks_exact(COLUMNS) {
+        // t and distance in full (module doc)
+        for &x in &row[..2] {
+            let s = exact.format(x).as_bytes();
+            text[pos..pos + s.len()].copy_from_slice(s);
+            text[pos + s.len()] = b',';
+            pos += s.len() + 1;
+        }
+        pos += decimal::write_list(&row[2..], b',', &mut text[pos..]);
+        text[pos - 1] = b'\n';
+    }
+    pos
 }
 
 impl Observer for TimeseriesCsv {
@@ -200,10 +216,11 @@ mod tests {
                 gas_gauge_pressure_pa: 2e6,
                 ..Default::default()
             }; STATIONS];
-            let road = [x * 1e-7; STATIONS];
+            let mut road = [x * 1e-7; STATIONS];
+            road[0] = -x - 0.456_789_123;
             csv.observe(&Sample {
                 t_s: x / 500.0,
-                distance_m: x,
+                distance_m: distance(x),
                 state: &state,
                 accelerations: &acc,
                 driver_acc_m_s2: 1.0 / (x + 3.0),
@@ -219,23 +236,31 @@ mod tests {
         assert_eq!(lines.next().unwrap(), header().join(","));
         let body: Vec<&str> = lines.collect();
         assert_eq!(body.len(), rows);
+        let close = |got: f64, want: f64| {
+            assert!(
+                (got - want).abs() <= 5e-7 * want.abs(),
+                "{got} for {want}: 7 significant digits"
+            )
+        };
         for (i, l) in body.iter().enumerate() {
             let v: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
             assert_eq!(v.len(), COLUMNS);
             let x = i as f64;
-            assert_eq!(v[0], x / 500.0);
+            assert_eq!(v[0], x / 500.0, "t reads back exactly");
+            assert_eq!(v[1], distance(x), "distance reads back exactly");
             assert_eq!(v[2], x);
-            let single = |v: f64| v as f32 as f64;
-            assert_eq!(
-                v[8] as f32,
-                (1.0 / (x + 3.0)) as f32,
-                "the f32 round trip is exact"
-            );
-            assert!((v[8] - 1.0 / (x + 3.0)).abs() <= 1e-7 * v[8].abs());
-            assert_eq!(single(v[10 + STATIONS]), single(x * 3.0));
+            close(v[3], x + 0.1);
+            close(v[8], 1.0 / (x + 3.0));
+            assert_eq!(v[10 + STATIONS], x * 3.0);
             assert_eq!(v[10 + 2 * STATIONS], 20.0);
-            assert_eq!(v[COLUMNS - 1] as f32, (x * 1e-7) as f32);
+            close(v[COLUMNS - 1], x * 1e-7);
+            close(v[COLUMNS - STATIONS], -x - 0.456_789_123);
         }
+    }
+
+    /// A distance with all 17 digits in use, so that a rounded text would not read back.
+    fn distance(x: f64) -> f64 {
+        x * (1.0 + 1.0 / 3.0) + std::f64::consts::PI
     }
 
     #[test]
@@ -247,6 +272,73 @@ mod tests {
             std::fs::read_dir(dir.path()).unwrap().count(),
             0,
             "the temporary file is removed"
+        );
+    }
+
+    /// The writer's own speed on 50,000 rows like those of a run, formatted and written to a
+    /// file: `cargo test --release -p trackride-cli writer_speed -- --ignored --nocapture`.
+    #[test]
+    #[ignore = "a measurement, not a check"]
+    fn writer_speed() {
+        let rows = 50_000;
+        let mut values = Vec::with_capacity(rows * COLUMNS);
+        let mut r = 0x2545_f491_4f6c_dd1du64;
+        let mut noise = move || {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            (r >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for i in 0..rows {
+            let t = i as f64 / 500.0;
+            values.extend([t, t * 9.722_222_222_222_222]);
+            values.extend((0..8).map(|_| noise() * 2.0));
+            for scale in [0.5, 1e5, 1e2, 0.3] {
+                values.extend((0..STATIONS).map(|_| {
+                    let v = noise() * scale + scale;
+                    if scale == 1e5 && v < 2e4 { 0.0 } else { v }
+                }));
+            }
+        }
+        let mut text = Vec::new();
+        let mut exact = ryu::Buffer::new();
+        let mut format_s = Vec::new();
+        let mut bytes = 0;
+        for _ in 0..7 {
+            let t0 = std::time::Instant::now();
+            bytes = 0;
+            for batch in values.chunks(BATCH_ROWS * COLUMNS) {
+                bytes += format_rows(batch, &mut text, &mut exact);
+            }
+            format_s.push(t0.elapsed().as_secs_f64());
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let mut total_s = Vec::new();
+        for i in 0..7 {
+            // a new file each time: a rename over an existing file costs more than the
+            // writing on ext4, which starts the replaced file's writeback in the rename
+            let t0 = std::time::Instant::now();
+            let mut csv = TimeseriesCsv::create(&dir.path().join(format!("{i}.csv"))).unwrap();
+            for batch in values.chunks(BATCH_ROWS * COLUMNS) {
+                csv.batch.extend_from_slice(batch);
+                csv.send();
+            }
+            csv.commit().unwrap();
+            total_s.push(t0.elapsed().as_secs_f64());
+        }
+        let median = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let n = (rows * COLUMNS) as f64;
+        let (f, t) = (median(&mut format_s), median(&mut total_s));
+        println!(
+            "{rows} x {COLUMNS} values, {bytes} bytes: format {:.1} ms ({:.1} ns/number), \
+             format + write + commit {:.1} ms ({:.1} ns/number)",
+            f * 1e3,
+            f / n * 1e9,
+            t * 1e3,
+            t / n * 1e9
         );
     }
 }

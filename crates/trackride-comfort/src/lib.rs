@@ -7,6 +7,7 @@
 pub mod absorbed_power;
 mod error;
 pub mod fdp;
+mod fft_plans;
 mod frequency_filter;
 pub mod iso2631;
 pub mod report;

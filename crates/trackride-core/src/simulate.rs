@@ -182,12 +182,12 @@ struct Driven<'a, F: ?Sized> {
 }
 
 impl<F: Formulation + ?Sized> Driven<'_, F> {
+    #[inline(always)]
     fn road_at(&mut self, t: f64) {
         if let Some((profile, path)) = self.road {
             let s = self.speed_m_s * t;
-            for k in 0..STATIONS {
-                self.heights[k] = profile.height(path.track[k], s - path.delay_m[k]);
-            }
+            let at_m: [f64; STATIONS] = std::array::from_fn(|k| s - path.delay_m[k]);
+            profile.heights(&path.track, &at_m, &mut self.heights);
         }
     }
 
@@ -213,6 +213,7 @@ struct Exhausted {
 
 impl<F: Formulation + ?Sized> OdeSystem<STATE> for Driven<'_, F> {
     type Error = Exhausted;
+    #[inline(always)]
     fn rhs(&mut self, t: f64, y: &[f64; STATE], dy: &mut [f64; STATE]) -> Result<(), Exhausted> {
         self.road_at(t);
         self.model
@@ -377,7 +378,7 @@ fn drive<F: Formulation + ?Sized>(
             observer,
         )?,
         IntegratorChoice::Dopri5(params) => {
-            march_dense(Dopri5::new(params), sys, y, dy, n_out, rate_hz, observer)?
+            march_dense_best(Dopri5::new(params), sys, y, dy, n_out, rate_hz, observer)?
         }
     };
     Ok(RunStats {
@@ -403,10 +404,44 @@ fn march<I: Integrator<STATE>, F: Formulation + ?Sized>(
     Ok(int.stats())
 }
 
+/// `march_dense` in the AVX2 build where the CPU has it: the integrator's sums over the 34
+/// states run 4 wide instead of 2. No FMA, so the results are bit-identical either way.
+fn march_dense_best<F: Formulation + ?Sized>(
+    int: Dopri5<STATE>,
+    sys: &mut Driven<F>,
+    y: [f64; STATE],
+    dy: [f64; STATE],
+    n_out: u64,
+    rate_hz: f64,
+    observer: &mut dyn Observer,
+) -> Result<IntegratorStats, SimulationError> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU reports AVX2.
+        return unsafe { march_dense_avx2(int, sys, y, dy, n_out, rate_hz, observer) };
+    }
+    march_dense(int, sys, y, dy, n_out, rate_hz, observer)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn march_dense_avx2<F: Formulation + ?Sized>(
+    int: Dopri5<STATE>,
+    sys: &mut Driven<F>,
+    y: [f64; STATE],
+    dy: [f64; STATE],
+    n_out: u64,
+    rate_hz: f64,
+    observer: &mut dyn Observer,
+) -> Result<IntegratorStats, SimulationError> {
+    march_dense(int, sys, y, dy, n_out, rate_hz, observer)
+}
+
 /// Free adaptive steps, not bounded by the output grid; each output sample is the step's
 /// continuous extension at the output time, with the model evaluated there (one evaluation per
 /// sample that does not fall on a step end), so every output is the model's exact response to
 /// the interpolated state.
+#[inline(always)]
 fn march_dense<F: Formulation + ?Sized>(
     mut int: Dopri5<STATE>,
     sys: &mut Driven<F>,
@@ -457,4 +492,68 @@ fn march_dense<F: Formulation + ?Sized>(
     stats.rhs_evaluations += sample_evaluations;
     stats.output_evaluations = sample_evaluations;
     Ok(stats)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrate::Dopri5Parameters;
+
+    /// Every output of a run, as bits.
+    #[derive(Default)]
+    struct Bits(Vec<u64>);
+
+    impl Observer for Bits {
+        fn observe(&mut self, s: &Sample<'_>) {
+            let values = s.state.iter().chain(s.accelerations).chain(s.road_m);
+            self.0.extend(values.map(|v| v.to_bits()));
+            self.0
+                .extend(s.stations.iter().map(|st| st.contact_force_n.to_bits()));
+            self.0
+                .push(s.stations.iter().filter(|st| st.lifted_off).count() as u64);
+        }
+    }
+
+    /// The vector build of the loop (taken on this CPU if it has AVX2) and the portable one
+    /// give the same run, bit for bit, on a rough road.
+    #[test]
+    fn every_build_of_the_loop_gives_the_same_run() {
+        let vehicle = crate::vehicle::VehicleSpec::default().validate().unwrap();
+        let p = crate::Prepared::new(vehicle).unwrap();
+        let z: Vec<f64> = (0..4000)
+            .map(|j| 0.08 * ((j as f64 * 0.21).sin() + (j as f64 * 0.037).cos() - 1.0))
+            .collect();
+        let right: Vec<f64> = z.iter().map(|v| 0.7 * v).collect();
+        let profile = Profile::new(0.05, z, right).unwrap();
+        let run = |portable: bool| {
+            let mut sys = Driven {
+                model: &p.model,
+                road: Some((&profile, &p.path)),
+                speed_m_s: 10.0,
+                heights: [0.0; STATIONS],
+                qdd: [0.0; DOF],
+                stations: [StationState::default(); STATIONS],
+            };
+            let (y, mut dy) = ([0.0; STATE], [0.0; STATE]);
+            sys.rhs(0.0, &y, &mut dy).map_err(|_| ()).unwrap();
+            let int = Dopri5::new(Dopri5Parameters {
+                rtol: 1e-3,
+                atol: 1e-4,
+                ..Dopri5Parameters::default()
+            });
+            let mut bits = Bits::default();
+            let (n_out, rate) = (5000, 500.0);
+            let stats = if portable {
+                march_dense(int, &mut sys, y, dy, n_out, rate, &mut bits)
+            } else {
+                march_dense_best(int, &mut sys, y, dy, n_out, rate, &mut bits)
+            };
+            (stats.map_err(|e| e.to_string()).unwrap(), bits.0)
+        };
+        let (fast, fast_bits) = run(false);
+        let (portable, portable_bits) = run(true);
+        assert_eq!(fast, portable);
+        assert!(fast.steps > 500, "a real run: {fast:?}");
+        assert!(fast_bits == portable_bits, "the outputs differ");
+    }
 }

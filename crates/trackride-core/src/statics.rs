@@ -123,6 +123,9 @@ pub fn solve(v: &Vehicle) -> Result<StaticSolution, StaticError> {
     let (mut z_lo, mut z_hi) = (-2.0, 2.0);
     for _ in 0..80 {
         let z = 0.5 * (z_lo + z_hi);
+        if z <= z_lo || z >= z_hi {
+            break; // converged: further halvings would leave both ends as they are
+        }
         let (r, _) = hull_residuals(v, [z, 0.0, 0.0])?;
         if r[0] > 0.0 {
             z_lo = z;

@@ -105,6 +105,45 @@ impl Profile {
         let frac = x - j as f64;
         z[j] + frac * (z[j + 1] - z[j])
     }
+
+    /// `height` under several wheels at once (`at_m[k]` on `tracks[k]`), bit for bit the same:
+    /// the simulation calls this once per evaluation. When every wheel is inside the profile
+    /// (always, but for the first wheels at the start) the cells and fractions are computed
+    /// for all wheels together, without branches.
+    #[inline(always)]
+    pub fn heights<const K: usize>(
+        &self,
+        tracks: &[Track; K],
+        at_m: &[f64; K],
+        out: &mut [f64; K],
+    ) {
+        let last_x = (self.left.len() - 1) as f64;
+        let x: [f64; K] = std::array::from_fn(|k| at_m[k] * self.inv_spacing_per_m);
+        let inside = x
+            .iter()
+            .fold(true, |all, &x| all & (x > 0.0) & (x < last_x));
+        if !inside {
+            for k in 0..K {
+                out[k] = self.height(tracks[k], at_m[k]);
+            }
+            return;
+        }
+        // the same truncation as `height` (0 < x < last here), through i64, which converts
+        // in one instruction each way
+        let cell: [i64; K] = std::array::from_fn(|k| x[k] as i64);
+        let frac: [f64; K] = std::array::from_fn(|k| x[k] - cell[k] as f64);
+        let (left, right) = (&self.left[..], &self.right[..]);
+        let last = left.len().min(right.len()) - 1;
+        for k in 0..K {
+            let z = match tracks[k] {
+                Track::Left => left,
+                Track::Right => right,
+            };
+            // `min` is a no-op here (cell < last) that lets the compiler drop the bounds checks
+            let j = (cell[k] as usize).min(last - 1);
+            out[k] = z[j] + frac[k] * (z[j + 1] - z[j]);
+        }
+    }
 }
 
 #[cfg(test)]
@@ -113,6 +152,31 @@ mod tests {
 
     fn ramp_profile() -> Profile {
         Profile::new(0.5, vec![0.0, 1.0, 3.0], vec![2.0, 2.0, -2.0]).unwrap()
+    }
+
+    #[test]
+    fn heights_match_height_bit_for_bit() {
+        let z: Vec<f64> = (0..50).map(|j| (j as f64 * 0.37).sin() * 0.1).collect();
+        let p = Profile::new(0.05, z.clone(), z.iter().map(|v| -2.0 * v).collect()).unwrap();
+        let tracks = [Track::Left, Track::Right, Track::Left, Track::Right];
+        let mut out = [0.0; 4];
+        let mut s = -0.3;
+        while s < 2.9 {
+            // around both ends, on and between samples, and the end exactly
+            let at = [s, s + 0.013, p.length_m(), s - 1.0];
+            p.heights(&tracks, &at, &mut out);
+            for k in 0..4 {
+                assert_eq!(
+                    out[k].to_bits(),
+                    p.height(tracks[k], at[k]).to_bits(),
+                    "s = {s}"
+                );
+            }
+            s += 0.0123;
+        }
+        p.heights(&tracks, &[f64::NAN, 1e300, -1e300, f64::INFINITY], &mut out);
+        assert!(out[0].is_nan());
+        assert_eq!(out[1..], [-2.0 * z[49], z[0], -2.0 * z[49]]);
     }
 
     #[test]

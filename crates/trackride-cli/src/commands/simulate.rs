@@ -175,12 +175,13 @@ pub fn run(a: Args) -> Result<()> {
     let summary = builder.finish();
     let driver_acc = builder.into_driver_acc();
     let run_s = t_run.elapsed().as_secs_f64();
-    csv.commit().context("writing timeseries.csv")?;
     let realtime_factor = sc.duration_s / run_s;
     let t_post = Instant::now();
-    // a record too short for the comfort analysis still gives the Table-2 summary
+    // while the writer thread finishes timeseries.csv; a record too short for the comfort
+    // analysis still gives the Table-2 summary
     let comfort = trackride_comfort::report::vertical_comfort(&driver_acc, sc.output_rate_hz);
     let post_s = t_post.elapsed().as_secs_f64();
+    csv.commit().context("writing timeseries.csv")?;
 
     let (method, step) = match sc.integrator {
         IntegratorChoice::Rk4 { step_s } => ("rk4", json!({ "step_s": step_s })),

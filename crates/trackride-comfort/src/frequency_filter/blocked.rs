@@ -9,7 +9,6 @@
 
 use std::f64::consts::PI;
 
-use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
 use super::Analogue;
@@ -149,9 +148,8 @@ pub(super) fn filter<H, M, S>(
     let n = x.len();
     let (l, a, c) = (lags.fft_len, lags.acausal, lags.causal);
     let block_len = lags.block_len();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(l);
-    let inverse = planner.plan_fft_inverse(l);
+    let forward = crate::fft_plans::forward(l);
+    let inverse = crate::fft_plans::inverse(l);
     let mut forward_scratch = forward.make_scratch_vec();
     let mut inverse_scratch = inverse.make_scratch_vec();
 
@@ -217,6 +215,7 @@ mod tests {
     use super::*;
     use crate::absorbed_power::{ABSORBED_POWER_SLOWEST_DECAY_PER_S, absorbed_power_response};
     use crate::iso2631::Weighting;
+    use realfft::RealFftPlanner;
 
     type Response = Box<dyn Fn(f64) -> Complex<f64>>;
 

@@ -17,7 +17,6 @@
 mod blocked;
 mod tail;
 
-use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
 /// Longest record filtered in one transform (of at most 2^17 points, ≈ 5 MiB of work space);
@@ -79,9 +78,8 @@ where
 {
     let n = x.len();
     let m = (2 * n).next_power_of_two();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(m);
-    let inverse = planner.plan_fft_inverse(m);
+    let forward = crate::fft_plans::forward(m);
+    let inverse = crate::fft_plans::inverse(m);
 
     let mut frame = forward.make_input_vec();
     for (f, &v) in frame.iter_mut().zip(x) {

@@ -1,7 +1,5 @@
 //! Single-sided FFT amplitude spectrum.
 
-use realfft::RealFftPlanner;
-
 use crate::error::{SignalError, check_signal};
 
 /// Single-sided peak-amplitude spectrum: a sine of amplitude A on a bin reads A there.
@@ -42,7 +40,7 @@ pub fn amplitude_spectrum(x: &[f64], fs_hz: f64) -> Result<Spectrum, SignalError
 
 /// Unnormalised real FFT of the whole of `x` (bins 0..=N/2).
 pub(crate) fn forward_fft(x: &[f64]) -> Vec<realfft::num_complex::Complex<f64>> {
-    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(x.len());
+    let fft = crate::fft_plans::forward(x.len());
     let mut input = x.to_vec();
     let mut bins = fft.make_output_vec();
     fft.process(&mut input, &mut bins)

@@ -8,7 +8,6 @@
 //! 1/[`MAX_PASSES`] of the half-spectrum for very long records) instead of several N. A prime N
 //! has no split and takes the one real FFT at any length (several N of work space, as before).
 
-use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
 use super::amplitude::forward_fft;
@@ -109,9 +108,8 @@ pub(crate) fn four_step(x: &[f64], n1: usize, n2: usize, ranges: &[(usize, usize
     let wanted_hi = ranges.iter().map(|r| r.1).max().unwrap_or(0).min(n / 2 + 1);
     let mut sums = vec![0.0; ranges.len()];
 
-    let mut planner = RealFftPlanner::<f64>::new();
-    let inner = planner.plan_fft_forward(n1);
-    let outer = planner.plan_fft_forward(n2);
+    let inner = crate::fft_plans::forward(n1);
+    let outer = crate::fft_plans::forward(n2);
     let mut inner_in = inner.make_input_vec();
     let mut inner_out = inner.make_output_vec();
     let mut inner_scratch = inner.make_scratch_vec();

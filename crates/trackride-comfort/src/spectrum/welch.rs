@@ -1,7 +1,5 @@
 //! Welch power spectral density (MODEL.md §7), with `scipy.signal.welch` default semantics.
 
-use realfft::RealFftPlanner;
-
 use crate::error::{SignalError, check_signal};
 
 /// One-sided power spectral density, in (signal unit)²/Hz.
@@ -62,7 +60,7 @@ pub fn welch(x: &[f64], fs_hz: f64, segment_len: usize) -> Result<Psd, SignalErr
     let window = periodic_hann(n);
     let window_power: f64 = window.iter().map(|w| w * w).sum();
 
-    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let fft = crate::fft_plans::forward(n);
     let mut frame = fft.make_input_vec();
     let mut bins = fft.make_output_vec();
     let mut scratch = fft.make_scratch_vec();

@@ -146,6 +146,7 @@ impl<const N: usize> Dopri5<N> {
     /// Try one step of length `h` from (t, y) with k1 = f(t, y); `t_new` is t + h, passed in
     /// so a step can land exactly on a requested time. On acceptance `y_new` holds the new
     /// state and `k[5]` = f(t_new, y_new); the controller's next proposal is in `self.h`.
+    #[inline(always)]
     fn attempt<S: OdeSystem<N>>(
         &mut self,
         sys: &mut S,
@@ -197,13 +198,14 @@ impl<const N: usize> Dopri5<N> {
             return Ok(self.reject(p.event_step_s));
         }
         let [_, k3, k4, k5, k6, k7] = &self.k;
-        let mut sum = 0.0;
-        for j in 0..N {
+        // the scaled errors all at once (vectorised), then summed in order
+        let scaled: [f64; N] = std::array::from_fn(|j| {
             let e =
                 h * (E1 * k1[j] + E3 * k3[j] + E4 * k4[j] + E5 * k5[j] + E6 * k6[j] + E7 * k7[j]);
             let sc = p.atol + p.rtol * y[j].abs().max(self.y_new[j].abs());
-            sum += (e / sc) * (e / sc);
-        }
+            (e / sc) * (e / sc)
+        });
+        let sum = scaled.iter().fold(0.0, |sum, v| sum + v);
         let err = (sum / N as f64).sqrt();
         if err <= 1.0 {
             // PI controller, β = 0.04 (Hairer's DOPRI5 defaults)
@@ -232,6 +234,7 @@ impl<const N: usize> Dopri5<N> {
     /// later than `t_stop`; returns the new time, with y and k1 updated. The step can then be
     /// read anywhere inside by `interpolate`. On entry the system's last evaluation is k1's
     /// (its regime starts the first step), as on return.
+    #[inline(always)]
     pub fn step<S: OdeSystem<N>>(
         &mut self,
         sys: &mut S,
@@ -289,6 +292,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// The state at `t` inside the last step taken by `step` (fourth order).
+    #[inline(always)]
     pub fn interpolate(&self, t: f64, out: &mut [f64; N]) {
         let th = (t - self.dense_t) / self.dense_h;
         let th1 = 1.0 - th;
