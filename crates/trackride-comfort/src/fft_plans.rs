@@ -1,25 +1,55 @@
-//! FFT plans shared within a thread. Planning a transform (its twiddle factors, one `sin_cos`
+//! FFT plans shared by every thread. Planning a transform (its twiddle factors, one `sin_cos`
 //! each) cost more than the transforms themselves in a comfort report, which asks for the
-//! same lengths several times (the weighting filter and absorbed power use the same block
-//! length); `realfft`'s planner caches plans by length, so one planner per thread makes every
-//! plan once per thread and length. The plans are the same ones a fresh planner makes.
+//! same lengths several times (the weighting filter and absorbed power use the same ones);
+//! `realfft`'s planner caches plans by length, so one planner for the process makes every plan
+//! once, and [`crate::report::prepare`] can make them ahead on another thread. The plans are
+//! the same ones a fresh planner makes.
 
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
-use std::cell::RefCell;
-use std::sync::Arc;
+use std::sync::{Arc, LazyLock, Mutex};
 
-thread_local! {
-    static PLANNER: RefCell<RealFftPlanner<f64>> = RefCell::new(RealFftPlanner::new());
+static PLANNER: LazyLock<Mutex<RealFftPlanner<f64>>> =
+    LazyLock::new(|| Mutex::new(RealFftPlanner::new()));
+
+fn planner() -> std::sync::MutexGuard<'static, RealFftPlanner<f64>> {
+    // a panic while planning leaves the cache usable: it only ever gains complete plans
+    PLANNER
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 /// Forward real transform of length `n` (bins 0..=n/2).
 pub(crate) fn forward(n: usize) -> Arc<dyn RealToComplex<f64>> {
-    PLANNER.with(|p| p.borrow_mut().plan_fft_forward(n))
+    #[cfg(test)]
+    requests::log(true, n);
+    planner().plan_fft_forward(n)
 }
 
 /// Inverse (unnormalised) real transform of length `n`.
 pub(crate) fn inverse(n: usize) -> Arc<dyn ComplexToReal<f64>> {
-    PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(n))
+    #[cfg(test)]
+    requests::log(false, n);
+    planner().plan_fft_inverse(n)
+}
+
+/// The plans this thread asked for (tests: what `prepare` must cover).
+#[cfg(test)]
+pub(crate) mod requests {
+    use std::cell::RefCell;
+    use std::collections::BTreeSet;
+
+    thread_local! {
+        static SEEN: RefCell<BTreeSet<(bool, usize)>> = const { RefCell::new(BTreeSet::new()) };
+    }
+
+    pub(crate) fn log(forward: bool, n: usize) {
+        SEEN.with(|s| s.borrow_mut().insert((forward, n)));
+    }
+
+    /// (forward?, length) of every plan asked for since the last call.
+    pub(crate) fn take() -> BTreeSet<(bool, usize)> {
+        SEEN.with(|s| std::mem::take(&mut *s.borrow_mut()))
+    }
 }
 
 #[cfg(test)]
@@ -46,5 +76,11 @@ mod tests {
         let mut back = inv.make_output_vec();
         inv.process(&mut y1, &mut back).unwrap();
         assert!((back[5] / 96.0 - ((5.0f64 * 0.7).sin() + 0.5)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn plans_made_on_one_thread_serve_another() {
+        let made = std::thread::spawn(|| forward(1234)).join().unwrap();
+        assert!(Arc::ptr_eq(&made, &forward(1234)));
     }
 }

@@ -117,6 +117,23 @@ pub fn vertical_comfort(acc_m_s2: &[f64], fs_hz: f64) -> Result<ComfortReport, S
     })
 }
 
+/// Makes the FFT plans `vertical_comfort` needs for a record of `n` samples at `fs_hz`, so that
+/// a caller can make them ahead, on another thread, while the record is being produced (a
+/// simulation): planning costs about as much as the analysis itself. Optional:
+/// `vertical_comfort` plans whatever is missing; invalid arguments do nothing here.
+pub fn prepare(n: usize, fs_hz: f64) {
+    if n < 2 || !(fs_hz.is_finite() && fs_hz > 0.0) {
+        return;
+    }
+    crate::spectrum::prepare_third_octave_bands(n);
+    crate::frequency_filter::prepare(n, fs_hz, Weighting::Wk.slowest_decay_per_s());
+    crate::frequency_filter::prepare(
+        n,
+        fs_hz,
+        crate::absorbed_power::ABSORBED_POWER_SLOWEST_DECAY_PER_S,
+    );
+}
+
 /// Lowest and highest bands of 0.5-80 Hz that a record of `n` samples at `fs_hz` supports.
 fn band_range(n: usize, fs_hz: f64) -> Result<(Band, Band, Vec<String>), SignalError> {
     let df_hz = fs_hz / n as f64;
@@ -225,5 +242,38 @@ impl ComfortReport {
             s.push('\n');
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fft_plans::requests;
+
+    /// `prepare` plans every transform the analysis then asks for: the one-transform and
+    /// the blocked filters, the direct and the four-step band powers.
+    #[test]
+    fn prepare_covers_every_plan_the_analysis_uses() {
+        let mut seed = 12345u64;
+        for (n, fs) in [(50_001, 500.0), (200_000, 500.0), (3_000, 100.0)] {
+            let x: Vec<f64> = (0..n)
+                .map(|_| {
+                    seed = seed
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+                })
+                .collect();
+            requests::take();
+            prepare(n, fs);
+            let prepared = requests::take();
+            vertical_comfort(&x, fs).unwrap();
+            let used = requests::take();
+            assert!(!used.is_empty());
+            assert!(
+                used.is_subset(&prepared),
+                "n = {n}: used {used:?}, prepared {prepared:?}"
+            );
+        }
     }
 }

@@ -333,6 +333,12 @@ pub fn run_formulation<F: Formulation + ?Sized>(
     )
 }
 
+/// Samples a run of `duration_s` at `rate_hz` hands to its observer: t = 0 and every
+/// 1/rate after, up to the duration rounded to the sample grid.
+pub fn output_samples(duration_s: f64, rate_hz: f64) -> u64 {
+    (duration_s * rate_hz).round() as u64 + 1
+}
+
 /// Free motion on flat ground from the deviation state `y0`, sampled at `rate_hz` (free
 /// decay, energy checks).
 pub fn free_motion<F: Formulation + ?Sized>(
@@ -366,7 +372,7 @@ fn drive<F: Formulation + ?Sized>(
     sys.rhs(0.0, &y, &mut dy)
         .map_err(SimulationError::from_system)?;
     observer.observe(&sys.sample(0.0, &y));
-    let n_out = (duration_s * rate_hz).round() as u64;
+    let n_out = output_samples(duration_s, rate_hz) - 1;
     let integrator = match integrator {
         IntegratorChoice::Rk4 { step_s } => march(
             Rk4::new(step_s),

@@ -132,6 +132,19 @@ impl SummaryBuilder {
         }
     }
 
+    /// Whether the sample at `t_s` is in the statistics window (and the driver record).
+    pub fn keeps(&self, t_s: f64) -> bool {
+        t_s >= self.from_s - 1e-9
+    }
+
+    /// Length of the driver record a run of `duration_s` at `rate_hz` leaves (the samples at
+    /// t = i / rate that `keeps`): what the comfort analysis will be given.
+    pub fn kept_samples(&self, duration_s: f64, rate_hz: f64) -> usize {
+        (0..crate::simulate::output_samples(duration_s, rate_hz))
+            .filter(|&i| self.keeps(i as f64 / rate_hz))
+            .count()
+    }
+
     /// As `new`, without keeping the driver's acceleration history: constant memory however
     /// long the run (for sweeps that need only the statistics).
     pub fn statistics_only(from_s: f64, g: f64) -> Self {
@@ -195,7 +208,7 @@ impl SummaryBuilder {
 impl Observer for SummaryBuilder {
     fn observe(&mut self, s: &Sample<'_>) {
         self.last_t = s.t_s;
-        if s.t_s < self.from_s - 1e-9 {
+        if !self.keeps(s.t_s) {
             return;
         }
         self.n += 1;
@@ -274,6 +287,15 @@ mod tests {
                 road_m: &road,
             });
         }
+    }
+
+    #[test]
+    fn kept_samples_is_the_length_of_the_driver_record() {
+        let mut b = SummaryBuilder::new(2.0, 9.81);
+        feed(&mut b);
+        assert_eq!(crate::simulate::output_samples(9.99, 100.0), 1000);
+        assert_eq!(b.kept_samples(9.99, 100.0), b.driver_acc_m_s2().len());
+        assert_eq!(b.driver_acc_m_s2().len(), 800);
     }
 
     #[test]

@@ -129,6 +129,26 @@ pub fn run(a: Args) -> Result<()> {
 
     let prepared = loading::prepare(&l.vehicle_path, l.vehicle.clone())?;
     let sc = &l.scenario;
+    let stats_from = prepared.statistics_start_s(sc.terrain.ramp_m, sc.speed_m_s);
+    if stats_from >= sc.duration_s {
+        return Err(anyhow!(
+            "{}: the run ends ({:.2} s) before every wheel is past the {} m fade-in ramp ({:.2} s): increase duration_s",
+            scenario_path.display(),
+            sc.duration_s,
+            sc.terrain.ramp_m,
+            stats_from
+        ));
+    }
+    // the comfort analysis' FFT plans, made on the idle second core while the terrain is
+    // generated (planning costs about as much as the analysis)
+    let (n, fs_hz) = (
+        SummaryBuilder::new(stats_from, prepared.vehicle.gravity_m_s2)
+            .kept_samples(sc.duration_s, sc.output_rate_hz),
+        sc.output_rate_hz,
+    );
+    let planning = std::thread::Builder::new()
+        .name("fft plans".into())
+        .spawn(move || trackride_comfort::report::prepare(n, fs_hz));
     let t_terrain = Instant::now();
     let length = prepared.terrain_length_m(sc.speed_m_s, sc.duration_s);
     let profiles = sc
@@ -142,17 +162,6 @@ pub fn run(a: Args) -> Result<()> {
         output_rate_hz: sc.output_rate_hz,
         integrator: sc.integrator,
     };
-    let stats_from = prepared.statistics_start_s(sc.terrain.ramp_m, sc.speed_m_s);
-    if stats_from >= sc.duration_s {
-        return Err(anyhow!(
-            "{}: the run ends ({:.2} s) before every wheel is past the {} m fade-in ramp ({:.2} s): increase duration_s",
-            scenario_path.display(),
-            sc.duration_s,
-            sc.terrain.ramp_m,
-            stats_from
-        ));
-    }
-
     let out = OutputDir::create(&out_path)?;
     let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"))?;
     let mut channels = ChartChannels::default();
@@ -176,6 +185,9 @@ pub fn run(a: Args) -> Result<()> {
     let driver_acc = builder.into_driver_acc();
     let run_s = t_run.elapsed().as_secs_f64();
     let realtime_factor = sc.duration_s / run_s;
+    if let Ok(planning) = planning {
+        let _ = planning.join(); // on failure the analysis plans for itself
+    }
     let t_post = Instant::now();
     // while the writer thread finishes timeseries.csv; a record too short for the comfort
     // analysis still gives the Table-2 summary

@@ -54,6 +54,20 @@ where
     }
 }
 
+/// Plans the transforms `filter_chunks` uses for `n` samples at `fs_hz` through a filter whose
+/// slowest pole decays at `slowest_decay_per_s` (so they can be made ahead, `fft_plans`).
+pub(crate) fn prepare(n: usize, fs_hz: f64, slowest_decay_per_s: f64) {
+    let plan = blocked::Lags::new(fs_hz, slowest_decay_per_s);
+    let m = (2 * n).next_power_of_two();
+    let len = if n <= SINGLE_TRANSFORM_MAX_LEN || plan.fft_len >= m {
+        m
+    } else {
+        plan.fft_len
+    };
+    crate::fft_plans::forward(len);
+    crate::fft_plans::inverse(len);
+}
+
 /// The whole filtered record as one vector (see [`filter_chunks`]).
 pub(crate) fn filter<H>(x: &[f64], fs_hz: f64, filter: &Analogue<H>) -> Vec<f64>
 where

@@ -6,6 +6,7 @@ mod third_octave;
 mod welch;
 
 pub use amplitude::{Spectrum, amplitude_spectrum};
+pub(crate) use periodogram::prepare as prepare_third_octave_bands;
 pub(crate) use third_octave::band_index;
 pub use third_octave::{Band, third_octave_bands};
 pub use welch::{MIN_SEGMENT_LEN, Psd, welch};

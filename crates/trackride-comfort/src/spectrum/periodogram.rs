@@ -27,6 +27,19 @@ pub(crate) fn range_powers(x: &[f64], ranges: &[(usize, usize)]) -> Vec<f64> {
     }
 }
 
+/// Plans the transforms `range_powers` uses for a record of `n` samples (`fft_plans`).
+pub(crate) fn prepare(n: usize) {
+    match split(n) {
+        Some((n1, n2)) if n > DIRECT_MAX_LEN => {
+            crate::fft_plans::forward(n1);
+            crate::fft_plans::forward(n2);
+        }
+        _ => {
+            crate::fft_plans::forward(n);
+        }
+    }
+}
+
 /// `c_k / N²` for one-sided bin `k` of an N-point DFT.
 fn bin_weight(k: usize, n: usize) -> f64 {
     let one_sided = if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
