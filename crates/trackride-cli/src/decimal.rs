@@ -18,7 +18,7 @@
 /// Bytes stored for each text, whatever its length: the two words of a `Text`.
 const WIDTH: usize = 16;
 /// The longest text (`-1.234567e-308`): with a separator it still fits in `WIDTH`.
-pub const LONGEST: usize = 14;
+const LONGEST: usize = 14;
 const _: () = assert!(LONGEST < WIDTH);
 
 /// Decimal exponent of the first entry of `POW10`.
@@ -215,7 +215,7 @@ struct Text {
     len: u64,
 }
 
-/// The values `text` leaves to `rare`: subnormals and normals below 2^-960 (about 1e-289,
+/// The values `write_lanes` leaves to `rare`: subnormals and normals below 2^-960 (about 1e-289,
 /// where the scale 10^(6-e) would overflow the table), infinities and NaN.
 #[inline(always)]
 fn is_rare(x: f64) -> bool {

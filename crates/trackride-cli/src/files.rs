@@ -130,14 +130,13 @@ impl AtomicFile {
     /// killed, which is the point; forcing a 50 MB time series to disk would triple the wall
     /// time of a run for protection against power loss only. A previous file of the name is
     /// removed first: renaming over it makes ext4 (`auto_da_alloc`) start writing the new
-    /// file back before the rename returns, 20-30 ms for a 30 MB time series. Either way a
-    /// reader never sees a partial file.
+    /// file back before the rename returns, 20-30 ms for a 30 MB time series. A reader never
+    /// sees a partial file, but may briefly find none, and a rename that then fails leaves
+    /// none rather than the old one (the error names the file).
     pub fn commit(mut self) -> Result<()> {
         let f = self.file.take().expect("file is open until commit");
-        drop(
-            f.into_inner()
-                .map_err(|e| anyhow!("cannot write {}: {}", self.dest.display(), e.error()))?,
-        );
+        f.into_inner()
+            .map_err(|e| anyhow!("cannot write {}: {}", self.dest.display(), e.error()))?;
         // a failure here (other than "not found") shows up again, named, in the rename
         let _ = fs::remove_file(&self.dest);
         fs::rename(&self.tmp, &self.dest)

@@ -132,7 +132,7 @@ fn write_batches(
     recycle: SyncSender<Vec<f64>>,
 ) -> std::io::Result<AtomicFile> {
     let mut exact = ryu::Buffer::new();
-    let mut text = vec![0; BATCH_ROWS * ROW_BYTES];
+    let mut text = Vec::new(); // sized by `format_rows`
     // whole batches go straight to the file, past the (then empty) buffer: one copy less
     file.file().flush()?;
     for mut batch in batches {
@@ -326,12 +326,9 @@ mod tests {
             csv.commit().unwrap();
             total_s.push(t0.elapsed().as_secs_f64());
         }
-        let median = |v: &mut Vec<f64>| {
-            v.sort_by(f64::total_cmp);
-            v[v.len() / 2]
-        };
+        let median = crate::commands::bench::median;
         let n = (rows * COLUMNS) as f64;
-        let (f, t) = (median(&mut format_s), median(&mut total_s));
+        let (f, t) = (median(format_s), median(total_s));
         println!(
             "{rows} x {COLUMNS} values, {bytes} bytes: format {:.1} ms ({:.1} ns/number), \
              format + write + commit {:.1} ms ({:.1} ns/number)",

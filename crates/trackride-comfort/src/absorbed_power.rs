@@ -18,21 +18,25 @@ pub fn absorbed_power_response(f_hz: f64) -> Complex<f64> {
 /// Slowest pole of [`absorbed_power_response`] (s = −63 and −12 ± 24.6i), decay rate in 1/s.
 pub(crate) const ABSORBED_POWER_SLOWEST_DECAY_PER_S: f64 = 12.0;
 
+/// The absorbed-power response as a filter for `frequency_filter`.
+pub(crate) fn filter() -> Analogue<impl Fn(f64) -> Complex<f64>> {
+    Analogue {
+        response: absorbed_power_response,
+        slowest_decay_per_s: ABSORBED_POWER_SLOWEST_DECAY_PER_S,
+    }
+}
+
 /// Absorbed power (W): mean square of the vertical acceleration (m/s², converted to ft/s²)
 /// through [`absorbed_power_response`], applied exactly in the frequency domain from rest
 /// (as `iso2631::weight`), averaged over the whole record. The filtered signal is summed as it
 /// streams past, not stored.
 pub fn absorbed_power_w(acc_vertical_m_s2: &[f64], fs_hz: f64) -> Result<f64, SignalError> {
     check_signal(acc_vertical_m_s2, fs_hz, 2, "absorbed_power_w")?;
-    let filter = Analogue {
-        response: absorbed_power_response,
-        slowest_decay_per_s: ABSORBED_POWER_SLOWEST_DECAY_PER_S,
-    };
     let mut sum_sq = 0.0;
     frequency_filter::filter_chunks(
         acc_vertical_m_s2,
         fs_hz,
-        &filter,
+        &filter(),
         |a| a / M_PER_FT,
         |y| {
             for v in y {

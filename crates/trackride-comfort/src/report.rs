@@ -126,12 +126,8 @@ pub fn prepare(n: usize, fs_hz: f64) {
         return;
     }
     crate::spectrum::prepare_third_octave_bands(n);
-    crate::frequency_filter::prepare(n, fs_hz, Weighting::Wk.slowest_decay_per_s());
-    crate::frequency_filter::prepare(
-        n,
-        fs_hz,
-        crate::absorbed_power::ABSORBED_POWER_SLOWEST_DECAY_PER_S,
-    );
+    crate::frequency_filter::prepare(n, fs_hz, &Weighting::Wk.analogue());
+    crate::frequency_filter::prepare(n, fs_hz, &crate::absorbed_power::filter());
 }
 
 /// Lowest and highest bands of 0.5-80 Hz that a record of `n` samples at `fs_hz` supports.

@@ -146,6 +146,18 @@ pub struct Scenario {
     pub output_rate_hz: f64,
 }
 
+/// A Dopri5 relative tolerance: positive and tight enough to mean something.
+pub fn relative_tolerance(key: &str, rtol: f64) -> Result<f64, SpecError> {
+    let rtol = positive(key, rtol)?;
+    if rtol >= 0.1 {
+        return Err(SpecError::new(
+            key,
+            format!("{rtol} is too loose to mean anything; use 1e-2 or less"),
+        ));
+    }
+    Ok(rtol)
+}
+
 fn positive(key: &str, x: f64) -> Result<f64, SpecError> {
     if x.is_finite() && x > 0.0 {
         Ok(x)
@@ -163,18 +175,12 @@ impl IntegratorSpec {
         Ok(match self.method {
             MethodSpec::Rk4 => IntegratorChoice::Rk4 { step_s },
             MethodSpec::Dopri5 => {
-                let rtol = positive("integrator.rtol", self.rtol)?;
+                let rtol = relative_tolerance("integrator.rtol", self.rtol)?;
                 let atol = positive("integrator.atol", self.atol)?;
                 let event_step_s = match self.event_step_s {
                     Some(h) => positive("integrator.event_step_s", h)?,
                     None => f64::INFINITY,
                 };
-                if rtol >= 0.1 {
-                    return Err(SpecError::new(
-                        "integrator.rtol",
-                        format!("{rtol} is too loose to mean anything; use 1e-2 or less"),
-                    ));
-                }
                 IntegratorChoice::Dopri5(Dopri5Parameters {
                     rtol,
                     atol,

@@ -339,6 +339,11 @@ pub fn output_samples(duration_s: f64, rate_hz: f64) -> u64 {
     (duration_s * rate_hz).round() as u64 + 1
 }
 
+/// Time of output sample `i`, s (the last one is the end of the run).
+pub fn output_time_s(i: u64, rate_hz: f64) -> f64 {
+    i as f64 / rate_hz
+}
+
 /// Free motion on flat ground from the deviation state `y0`, sampled at `rate_hz` (free
 /// decay, energy checks).
 pub fn free_motion<F: Formulation + ?Sized>(
@@ -403,7 +408,7 @@ fn march<I: Integrator<STATE>, F: Formulation + ?Sized>(
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
     for i in 0..n_out {
-        let (t0, t1) = (i as f64 / rate_hz, (i + 1) as f64 / rate_hz);
+        let (t0, t1) = (output_time_s(i, rate_hz), output_time_s(i + 1, rate_hz));
         int.advance(sys, t0, t1, y, dy)?;
         observer.observe(&sys.sample(t1, y));
     }
@@ -457,7 +462,7 @@ fn march_dense<F: Formulation + ?Sized>(
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
-    let t_stop = n_out as f64 / rate_hz;
+    let t_stop = output_time_s(n_out, rate_hz);
     let (mut y_out, mut dy_out) = ([0.0; STATE], [0.0; STATE]);
     let mut sample_evaluations = 0;
     let mut t = 0.0;
@@ -467,11 +472,7 @@ fn march_dense<F: Formulation + ?Sized>(
         // the system still holds its outputs at (t_new, y) from the step's last stage
         let mut holds_step_end = true;
         while next <= n_out {
-            let t_out = if next == n_out {
-                t_stop
-            } else {
-                next as f64 / rate_hz
-            };
+            let t_out = output_time_s(next, rate_hz);
             if t_out > t_new {
                 break;
             }

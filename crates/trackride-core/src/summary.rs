@@ -141,7 +141,7 @@ impl SummaryBuilder {
     /// t = i / rate that `keeps`): what the comfort analysis will be given.
     pub fn kept_samples(&self, duration_s: f64, rate_hz: f64) -> usize {
         (0..crate::simulate::output_samples(duration_s, rate_hz))
-            .filter(|&i| self.keeps(i as f64 / rate_hz))
+            .filter(|&i| self.keeps(crate::simulate::output_time_s(i, rate_hz)))
             .count()
     }
 

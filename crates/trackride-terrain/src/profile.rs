@@ -102,8 +102,7 @@ impl Profile {
         if j >= last {
             return z[last];
         }
-        let frac = x - j as f64;
-        z[j] + frac * (z[j + 1] - z[j])
+        lerp(z, j, x - j as f64)
     }
 
     /// `height` under several wheels at once (`at_m[k]` on `tracks[k]`), bit for bit the same:
@@ -141,9 +140,15 @@ impl Profile {
             };
             // `min` is a no-op here (cell < last) that lets the compiler drop the bounds checks
             let j = (cell[k] as usize).min(last - 1);
-            out[k] = z[j] + frac[k] * (z[j + 1] - z[j]);
+            out[k] = lerp(z, j, frac[k]);
         }
     }
+}
+
+/// Linear interpolation between samples `j` and `j + 1` of `z` (MODEL.md §6).
+#[inline(always)]
+fn lerp(z: &[f64], j: usize, frac: f64) -> f64 {
+    z[j] + frac * (z[j + 1] - z[j])
 }
 
 #[cfg(test)]

@@ -79,8 +79,8 @@ fn dopri5(base: &IntegratorChoice, tol: f64, max_step_s: f64) -> IntegratorChoic
         rtol: tol,
         atol: tol / 10.0,
         max_step_s,
-        min_step_s: 1e-12,
         event_step_s,
+        ..Dopri5Parameters::default()
     })
 }
 
@@ -164,7 +164,7 @@ struct Timing {
     summary: Option<Summary>,
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
     if n % 2 == 1 {
@@ -331,12 +331,8 @@ fn load(a: &Args) -> Result<Case> {
         IntegratorChoice::Dopri5(p) => p.max_step_s,
     };
     if let Some(tol) = a.tolerance {
-        let tol = positive("--tolerance", tol)?;
-        if tol >= 0.1 {
-            return Err(anyhow!(
-                "--tolerance: {tol} is too loose to mean anything; use 1e-2 or less"
-            ));
-        }
+        let tol = trackride_core::scenario::relative_tolerance("--tolerance", tol)
+            .map_err(|e| anyhow!("{}: {}", e.key, e.reason))?;
         sc.integrator = dopri5(&sc.integrator, tol, max_step);
     }
     if let Some(h) = a.rk4_step {

@@ -141,11 +141,9 @@ pub fn run(a: Args) -> Result<()> {
     }
     // the comfort analysis' FFT plans, made on the idle second core while the terrain is
     // generated (planning costs about as much as the analysis)
-    let (n, fs_hz) = (
-        SummaryBuilder::new(stats_from, prepared.vehicle.gravity_m_s2)
-            .kept_samples(sc.duration_s, sc.output_rate_hz),
-        sc.output_rate_hz,
-    );
+    let mut builder = SummaryBuilder::new(stats_from, prepared.vehicle.gravity_m_s2);
+    let n = builder.kept_samples(sc.duration_s, sc.output_rate_hz);
+    let fs_hz = sc.output_rate_hz;
     let planning = std::thread::Builder::new()
         .name("fft plans".into())
         .spawn(move || trackride_comfort::report::prepare(n, fs_hz));
@@ -166,7 +164,6 @@ pub fn run(a: Args) -> Result<()> {
     let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"))?;
     let mut channels = ChartChannels::default();
     let t_run = Instant::now();
-    let mut builder = SummaryBuilder::new(stats_from, prepared.vehicle.gravity_m_s2);
     let result = {
         let mut observers: (
             &mut SummaryBuilder,

@@ -44,25 +44,43 @@ where
     M: Fn(f64) -> f64,
     S: FnMut(&[f64]),
 {
-    let n = x.len();
-    let plan = blocked::Lags::new(fs_hz, filter.slowest_decay_per_s);
-    // Blocks only pay when the record is long and their transform is shorter than one of 2N.
-    if n <= SINGLE_TRANSFORM_MAX_LEN || plan.fft_len >= (2 * n).next_power_of_two() {
-        single(x, fs_hz, &filter.response, map, sink);
-    } else {
-        blocked::filter(x, fs_hz, filter, plan, map, sink);
+    match Method::for_record(x.len(), fs_hz, filter.slowest_decay_per_s) {
+        Method::Single => single(x, fs_hz, &filter.response, map, sink),
+        Method::Blocked(plan) => blocked::filter(x, fs_hz, filter, plan, map, sink),
     }
 }
 
-/// Plans the transforms `filter_chunks` uses for `n` samples at `fs_hz` through a filter whose
-/// slowest pole decays at `slowest_decay_per_s` (so they can be made ahead, `fft_plans`).
-pub(crate) fn prepare(n: usize, fs_hz: f64, slowest_decay_per_s: f64) {
-    let plan = blocked::Lags::new(fs_hz, slowest_decay_per_s);
-    let m = (2 * n).next_power_of_two();
-    let len = if n <= SINGLE_TRANSFORM_MAX_LEN || plan.fft_len >= m {
-        m
-    } else {
-        plan.fft_len
+/// How `filter_chunks` filters a record.
+enum Method {
+    /// One transform of the whole record (`single`).
+    Single,
+    /// Fixed-length blocks (`blocked`).
+    Blocked(blocked::Lags),
+}
+
+impl Method {
+    /// Blocks only pay when the record is long and their transform is shorter than one of 2N.
+    fn for_record(n: usize, fs_hz: f64, slowest_decay_per_s: f64) -> Method {
+        let plan = blocked::Lags::new(fs_hz, slowest_decay_per_s);
+        if n <= SINGLE_TRANSFORM_MAX_LEN || plan.fft_len >= single_len(n) {
+            Method::Single
+        } else {
+            Method::Blocked(plan)
+        }
+    }
+}
+
+/// Length of `single`'s transform for `n` samples: a power of two ≥ 2N.
+fn single_len(n: usize) -> usize {
+    (2 * n).next_power_of_two()
+}
+
+/// Plans the transforms `filter_chunks` uses for `n` samples at `fs_hz` through `filter` (so
+/// they can be made ahead, `fft_plans`).
+pub(crate) fn prepare<H>(n: usize, fs_hz: f64, filter: &Analogue<H>) {
+    let len = match Method::for_record(n, fs_hz, filter.slowest_decay_per_s) {
+        Method::Single => single_len(n),
+        Method::Blocked(plan) => plan.fft_len,
     };
     crate::fft_plans::forward(len);
     crate::fft_plans::inverse(len);
@@ -91,7 +109,7 @@ where
     S: FnMut(&[f64]),
 {
     let n = x.len();
-    let m = (2 * n).next_power_of_two();
+    let m = single_len(n);
     let forward = crate::fft_plans::forward(m);
     let inverse = crate::fft_plans::inverse(m);
 

@@ -134,7 +134,7 @@ impl Weighting {
     }
 
     /// The weighting as a filter for `frequency_filter`.
-    fn analogue(self) -> Analogue<impl Fn(f64) -> Complex<f64>> {
+    pub(crate) fn analogue(self) -> Analogue<impl Fn(f64) -> Complex<f64>> {
         Analogue {
             response: move |f| self.transfer(f),
             slowest_decay_per_s: self.slowest_decay_per_s(),

@@ -21,20 +21,26 @@ const MAX_PASSES: usize = 8;
 
 /// `Σ_{k ∈ [lo, hi)} p_k` for each range, `hi` capped at N/2 + 1; ranges sorted and disjoint.
 pub(crate) fn range_powers(x: &[f64], ranges: &[(usize, usize)]) -> Vec<f64> {
-    match split(x.len()) {
-        Some((n1, n2)) if x.len() > DIRECT_MAX_LEN => four_step(x, n1, n2, ranges),
-        _ => direct(x, ranges),
+    match four_step_split(x.len()) {
+        Some((n1, n2)) => four_step(x, n1, n2, ranges),
+        None => direct(x, ranges),
     }
+}
+
+/// The factors of the four-step transform `range_powers` uses for `n` samples; None: one
+/// direct transform.
+fn four_step_split(n: usize) -> Option<(usize, usize)> {
+    split(n).filter(|_| n > DIRECT_MAX_LEN)
 }
 
 /// Plans the transforms `range_powers` uses for a record of `n` samples (`fft_plans`).
 pub(crate) fn prepare(n: usize) {
-    match split(n) {
-        Some((n1, n2)) if n > DIRECT_MAX_LEN => {
+    match four_step_split(n) {
+        Some((n1, n2)) => {
             crate::fft_plans::forward(n1);
             crate::fft_plans::forward(n2);
         }
-        _ => {
+        None => {
             crate::fft_plans::forward(n);
         }
     }
