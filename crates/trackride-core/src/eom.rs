@@ -334,11 +334,12 @@ impl Model {
         self.accelerations_portable(y, road_m, qdd, out)
     }
 
-    /// The same code compiled for 4-wide vectors. No FMA: the results are bit-identical to
-    /// the portable build's (IEEE operations in the same order), so runs do not depend on
-    /// the CPU.
+    /// The same code compiled for 4-wide vectors with the FMA instructions. The results are
+    /// bit-identical to the portable build's: the same IEEE operations in the same order, and
+    /// a fused multiply-add (`f64::mul_add`, one rounding) is exactly specified, so runs do not
+    /// depend on the CPU.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn accelerations_avx2(
         &self,
         y: &[f64; STATE],
@@ -350,9 +351,9 @@ impl Model {
     }
 
     /// The same code compiled for 8-wide vectors; bit-identical to the other builds (the
-    /// compiler never fuses a multiply and an add on its own).
+    /// compiler fuses only the multiply-adds written as `mul_add`, never on its own).
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f,avx512dq,avx512vl")]
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
     unsafe fn accelerations_avx512(
         &self,
         y: &[f64; STATE],
@@ -365,7 +366,9 @@ impl Model {
 
     /// The build without vector extensions beyond the baseline (SSE2 on x86-64, NEON on
     /// AArch64): the 14 stations only, since without masked loads the dummy lanes would
-    /// make the first pass scalar.
+    /// make the first pass scalar. Its `mul_add`s are AArch64's fused instruction, or on
+    /// x86-64 libm's correctly rounded `fma` (hardware where the CPU has it, slow software on
+    /// the rare CPUs without FMA, which also lack AVX2): the same bits either way.
     fn accelerations_portable(
         &self,
         y: &[f64; STATE],
@@ -512,34 +515,37 @@ impl Model {
         let b = c.lateral_m[k];
         let m = c.mass_kg[k];
         // MODEL.md §2
-        let x_w = x - d * th + b * ph;
+        let x_w = b.mul_add(ph, (-d).mul_add(th, x));
         let x_psi = c.arm_cos_rho_m[k] - cc;
         let l_psi = cc + c.below_m[k];
         let psid2 = psid * psid;
-        let g_k = 2.0 * cc * psid * thd - s * psid2 * th;
-        let h_k = g_k + cc * psid2;
-        let e_k = cc * th + s;
+        let g_k = (2.0 * cc * psid).mul_add(thd, -(s * psid2) * th);
+        let h_k = cc.mul_add(psid2, g_k);
+        let e_k = cc.mul_add(th, s);
         // pad force deviation, paper eqs. 8-9, with lift-off (MODEL.md §3)
         let f_raw = c.pad_n_per_m[k] * (x_w + x_psi - l.road[k]);
         let lifted = self.lift_off & (f_raw > c.static_load_n[k]);
         let f = if lifted { c.static_load_n[k] } else { f_raw };
         let torque_gas = (p - c.p_atm_pa[k]) * c.area_m2[k] * arm_r;
-        let torque_static = c.static_net_load_n[k] * s;
         let torque_damper = c.damping_n_s_per_m[k] * arm_r * arm_r * psid;
         let torque_stop =
             c.stop_n_m_per_rad[k] * ((c.alpha[k] - gamma).max(0.0) - (gamma - c.bump[k]).max(0.0));
-        let q_k = torque_gas - torque_static + torque_damper - torque_stop + f * s;
+        // (the static moment T_st = (N - m g) S, MODEL.md §3, fused into the sum)
+        let q_k = f.mul_add(
+            s,
+            ((-c.static_net_load_n[k]).mul_add(s, torque_gas) + torque_damper) - torque_stop,
+        );
         // arm row (paper eqs. 16-17): m S [1,-D,b]·u + (m L² + m S C θ) ψ̈ = -m S g_k - Q_k
         let ms = m * s;
-        let inv = 1.0 / (c.mass_arm2[k] + ms * cc * th);
-        let rhs = -ms * g_k - q_k;
+        let inv = 1.0 / (ms * cc).mul_add(th, c.mass_arm2[k]);
+        let rhs = (-ms).mul_add(g_k, -q_k);
         // hull rows: coefficient of ψ̈_k is B_k = m e [1,-D,b] + [0, m L_ψ C, 0], and the
         // right-hand side R_k
-        let bk = [m * e_k, -m * d * e_k + m * l_psi * cc, m * b * e_k];
+        let bk = [m * e_k, (-m * d).mul_add(e_k, m * l_psi * cc), m * b * e_k];
         let rk = [
-            -m * h_k - f,
-            m * d * h_k + m * l_psi * s * psid2 + f * d,
-            -m * b * h_k - f * b,
+            (-m).mul_add(h_k, -f),
+            (m * d).mul_add(h_k, (m * l_psi * s).mul_add(psid2, f * d)),
+            (-m * b).mul_add(h_k, -(f * b)),
         ];
         let flags = StationState::flags_word(gamma < c.alpha[k], gamma > c.bump[k], lifted);
         let mut v = [0.0; row::LEN];
@@ -566,11 +572,11 @@ impl Model {
         let mut terms = [0.0; 12];
         for i in 0..3 {
             let bi = rows[row::B + i][k] * inv;
-            let wi = m * w[i] - bi * ms;
+            let wi = (-bi).mul_add(ms, m * w[i]);
             for j in 0..3 {
                 terms[4 * i + j] = wi * w[j];
             }
-            terms[4 * i + 3] = rows[row::R + i][k] - bi * rhs;
+            terms[4 * i + 3] = (-bi).mul_add(rhs, rows[row::R + i][k]);
         }
         terms
     }
@@ -625,8 +631,9 @@ impl Model {
         let u = solve3(&a, &r);
         qdd[..3].copy_from_slice(&u);
         let [arm] = per_lane!(L, |k| {
-            let hull = u[0] - rows[row::D][k] * u[1] + self.table.lateral_m[k] * u[2];
-            [(rows[row::RHS][k] - rows[row::MS][k] * hull) * rows[row::INV][k]]
+            let hull =
+                self.table.lateral_m[k].mul_add(u[2], (-rows[row::D][k]).mul_add(u[1], u[0]));
+            [(-rows[row::MS][k]).mul_add(hull, rows[row::RHS][k]) * rows[row::INV][k]]
         });
         qdd[3..].copy_from_slice(&arm[..STATIONS]);
     }
@@ -667,10 +674,12 @@ impl StationTable {
     /// terms is zero.
     #[inline(always)]
     fn gas_unit(&self, k: usize, gamma: f64, sin_g: f64, cos_g: f64) -> (f64, f64, bool) {
-        let stroke = self.lever_cos_m[k] * (self.cos_alpha[k] - cos_g)
-            + self.lever_lin_m[k] * (gamma - self.alpha[k]);
-        let arm_r = self.lever_cos_m[k] * sin_g + self.lever_lin_m[k];
-        let volume = self.gas_volume_m3[k] - self.area_m2[k] * stroke.max(0.0);
+        let stroke = self.lever_lin_m[k].mul_add(
+            gamma - self.alpha[k],
+            self.lever_cos_m[k] * (self.cos_alpha[k] - cos_g),
+        );
+        let arm_r = self.lever_cos_m[k].mul_add(sin_g, self.lever_lin_m[k]);
+        let volume = (-self.area_m2[k]).mul_add(stroke.max(0.0), self.gas_volume_m3[k]);
         let ratio = self.gas_static_volume_m3[k] / volume;
         (arm_r, ratio, volume <= 0.0)
     }
@@ -733,7 +742,9 @@ impl Simd {
             {
                 return Simd::Avx512;
             }
-            if std::arch::is_x86_feature_detected!("avx2") {
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
                 return Simd::Avx2;
             }
         }
@@ -949,7 +960,8 @@ mod tests {
         }
     }
 
-    /// Every vector build the CPU has gives the portable build's bits (no FMA, same order;
+    /// Every vector build the CPU has gives the portable build's bits (the same operations,
+    /// fused multiply-adds included, in the same order;
     /// the portable build runs 14 lanes, the vector builds 16), including through lift-off,
     /// the stops, exhausted gas and the standard-library fallbacks.
     #[test]

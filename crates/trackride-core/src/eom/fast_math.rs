@@ -46,9 +46,9 @@ const COS: [f64; 8] = [
 fn estrin8(x: f64, c: &[f64; 8]) -> f64 {
     let x2 = x * x;
     let x4 = x2 * x2;
-    let lo = (c[0] + c[1] * x) + (c[2] + c[3] * x) * x2;
-    let hi = (c[4] + c[5] * x) + (c[6] + c[7] * x) * x2;
-    lo + hi * x4
+    let lo = c[3].mul_add(x, c[2]).mul_add(x2, c[1].mul_add(x, c[0]));
+    let hi = c[7].mul_add(x, c[6]).mul_add(x2, c[5].mul_add(x, c[4]));
+    hi.mul_add(x4, lo)
 }
 
 /// c0 + c1 x + … + c11 x^11 by Estrin's scheme.
@@ -57,10 +57,10 @@ fn estrin12(x: f64, c: &[f64; 12]) -> f64 {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
-    let q0 = (c[0] + c[1] * x) + (c[2] + c[3] * x) * x2;
-    let q1 = (c[4] + c[5] * x) + (c[6] + c[7] * x) * x2;
-    let q2 = (c[8] + c[9] * x) + (c[10] + c[11] * x) * x2;
-    (q0 + q1 * x4) + q2 * x8
+    let q0 = c[3].mul_add(x, c[2]).mul_add(x2, c[1].mul_add(x, c[0]));
+    let q1 = c[7].mul_add(x, c[6]).mul_add(x2, c[5].mul_add(x, c[4]));
+    let q2 = c[11].mul_add(x, c[10]).mul_add(x2, c[9].mul_add(x, c[8]));
+    q2.mul_add(x8, q1.mul_add(x4, q0))
 }
 
 /// (sin x, cos x): the kernel where accurate, else the standard library (as the model does).
@@ -89,10 +89,10 @@ pub fn sin_cos_kernel(x: f64) -> (f64, f64) {
 /// Cody–Waite reduction x = q π/2 + r, |r| ≤ π/4 (with q's bits in the result's low word).
 #[inline(always)]
 pub fn sin_cos_reduce(x: f64) -> (f64, u64) {
-    let shifted = x * std::f64::consts::FRAC_2_PI + ROUND_SHIFT;
+    let shifted = x.mul_add(std::f64::consts::FRAC_2_PI, ROUND_SHIFT);
     let q = shifted - ROUND_SHIFT;
     let quadrant = shifted.to_bits();
-    let r = ((x - q * PIO2_1) - q * PIO2_2) - q * PIO2_3;
+    let r = (-q).mul_add(PIO2_3, (-q).mul_add(PIO2_2, (-q).mul_add(PIO2_1, x)));
     (r, quadrant)
 }
 
@@ -100,10 +100,10 @@ pub fn sin_cos_reduce(x: f64) -> (f64, u64) {
 #[inline(always)]
 pub fn sin_cos_reduced(r: f64, quadrant: u64) -> (f64, f64) {
     let z = r * r;
-    let s = r + r * z * estrin8(z, &SIN);
+    let s = (r * z).mul_add(estrin8(z, &SIN), r);
     let hz = 0.5 * z;
     let w = 1.0 - hz;
-    let c = w + (((1.0 - w) - hz) + z * z * estrin8(z, &COS));
+    let c = w + (z * z).mul_add(estrin8(z, &COS), (1.0 - w) - hz);
     // quadrant q: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s)
     let odd = quadrant & 1 == 1;
     let (sa, ca) = (if odd { c } else { s }, if odd { s } else { c });
@@ -172,12 +172,12 @@ const EXP: [f64; 12] = [
 /// e^y for |y| ≤ 700.
 #[inline(always)]
 pub fn exp_moderate(y: f64) -> f64 {
-    let shifted = y * std::f64::consts::LOG2_E + ROUND_SHIFT;
+    let shifted = y.mul_add(std::f64::consts::LOG2_E, ROUND_SHIFT);
     let k = shifted - ROUND_SHIFT;
     let ki = (shifted.to_bits() as i64) - (ROUND_SHIFT.to_bits() as i64);
-    let r = (y - k * LN2_HI) - k * LN2_LO;
+    let r = (-k).mul_add(LN2_LO, (-k).mul_add(LN2_HI, y));
     let acc = estrin12(r, &EXP);
-    let er = 1.0 + (r + r * r * acc);
+    let er = 1.0 + (r * r).mul_add(acc, r);
     er * f64::from_bits(((ki + 1023) as u64) << 52)
 }
 
