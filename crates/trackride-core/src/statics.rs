@@ -61,8 +61,8 @@ fn arm_residual(v: &Vehicle, s: &Station, gamma: f64, h: f64) -> f64 {
 /// Arm angle in balance for pivot height h, by bisection over the whole travel.
 fn solve_arm(v: &Vehicle, s: &Station, h: f64) -> Result<f64, StaticError> {
     let u = &s.unit;
-    let mut lo = (u.rebound_angle_rad - 0.3).max(1e-3);
-    let mut hi = u
+    let lo = (u.rebound_angle_rad - 0.3).max(1e-3);
+    let hi = u
         .exhaust_angle_rad()
         .map(|g| g - 1e-9)
         .unwrap_or(std::f64::consts::PI - 1e-6)
@@ -78,18 +78,67 @@ fn solve_arm(v: &Vehicle, s: &Station, h: f64) -> Result<f64, StaticError> {
             ),
         });
     }
+    Ok(increasing_root(lo, hi, f_lo, f_hi, |g| {
+        arm_residual(v, s, g, h)
+    }))
+}
+
+/// The root of `f`, increasing through zero on [lo, hi] (f_lo < 0 < f_hi), to a few ulp:
+/// regula falsi with the Illinois modification (superlinear; the kinks of a stop contact or
+/// lift-off only slow it), falling back to halving where the secant leaves the bracket.
+/// About a dozen evaluations where bisection takes 55.
+fn increasing_root(
+    mut lo: f64,
+    mut hi: f64,
+    mut f_lo: f64,
+    mut f_hi: f64,
+    mut f: impl FnMut(f64) -> f64,
+) -> f64 {
+    // which end moved last (-1 low, 1 high) and how many times running; the bracket's width
+    // two iterations back
+    let (mut side, mut run) = (0i8, 0u32);
+    let mut widths = [f64::INFINITY; 2];
     for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
+        let width = hi - lo;
+        let tol = 2.0 * f64::EPSILON * lo.abs().max(hi.abs());
+        if width <= 2.0 * tol {
+            break; // a few ulp: as far as the residual's rounding can tell
         }
-        if arm_residual(v, s, mid, h) < 0.0 {
-            lo = mid;
+        let mid = 0.5 * (lo + hi);
+        let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+        // where the secant has not halved the bracket in two tries it is crawling (a kink):
+        // halve instead, so it never takes more than twice bisection's evaluations
+        let crawling = width > 0.5 * widths[0];
+        widths = [widths[1], width];
+        // at least `tol` inside either end, so that a secant landing on the root from one
+        // side is followed by a point just past it, which closes the bracket (as Brent's
+        // method does)
+        let x = if crawling || secant.is_nan() {
+            mid
         } else {
-            hi = mid;
+            secant
+        }
+        .clamp(lo + tol, hi - tol);
+        let fx = f(x);
+        if fx == 0.0 {
+            return x;
+        }
+        let moved = if fx < 0.0 { -1 } else { 1 };
+        run = if moved == side { run + 1 } else { 1 };
+        side = moved;
+        if fx < 0.0 {
+            (lo, f_lo) = (x, fx);
+            if run >= 2 {
+                f_hi *= 0.5; // Illinois: the stale end's value halved
+            }
+        } else {
+            (hi, f_hi) = (x, fx);
+            if run >= 2 {
+                f_lo *= 0.5;
+            }
         }
     }
-    Ok(0.5 * (lo + hi))
+    0.5 * (lo + hi)
 }
 
 /// Hull residuals [ΣN - W, pitch moment, roll moment] and the arm angles for a pose.
@@ -119,13 +168,11 @@ fn norm(r: &[f64; 3], weight: f64) -> f64 {
 /// load inside its travel or rests on its bump stop.
 pub fn solve(v: &Vehicle) -> Result<StaticSolution, StaticError> {
     let w = v.weight_n();
-    // Heave first, level hull: ΣN falls monotonically as the hull rises.
+    // Heave first, level hull: ΣN falls monotonically as the hull rises. Bisection (the ends
+    // of the bracket may have no arm balance) to a micrometre; Newton polishes below.
     let (mut z_lo, mut z_hi) = (-2.0, 2.0);
-    for _ in 0..80 {
+    while z_hi - z_lo > 1e-6 {
         let z = 0.5 * (z_lo + z_hi);
-        if z <= z_lo || z >= z_hi {
-            break; // converged: further halvings would leave both ends as they are
-        }
         let (r, _) = hull_residuals(v, [z, 0.0, 0.0])?;
         if r[0] > 0.0 {
             z_lo = z;
@@ -247,6 +294,34 @@ mod tests {
         }
         let sum: f64 = sol.stations.iter().map(|s| s.wheel_load_n).sum();
         assert!((sum - w).abs() < 1e-9 * w, "loads sum to {sum}, weight {w}");
+    }
+
+    /// The Illinois iteration finds bisection's root (to a few ulp) in far fewer
+    /// evaluations, kinks included.
+    #[test]
+    fn illinois_root_matches_bisection_in_few_evaluations() {
+        let cases: [(fn(f64) -> f64, f64, f64); 3] = [
+            (|x| x * x * x - 2.0, 0.0, 3.0),
+            (|x| (x - 1.0).max(0.0) * 1e4 + x - 1.2, 0.0, 2.0),
+            (|x| (x - 0.7).sin() + 1e-3 * (x - 0.7), -0.5, 1.5),
+        ];
+        for (f, lo, hi) in cases {
+            let (mut a, mut b) = (lo, hi);
+            loop {
+                let m = 0.5 * (a + b);
+                if m <= a || m >= b {
+                    break;
+                }
+                if f(m) < 0.0 { a = m } else { b = m }
+            }
+            let mut calls = 0;
+            let x = increasing_root(lo, hi, f(lo), f(hi), |x| {
+                calls += 1;
+                f(x)
+            });
+            assert!((x - a).abs() <= 4.0 * f64::EPSILON * a.abs(), "{x} vs {a}");
+            assert!(calls <= 20, "{calls} evaluations");
+        }
     }
 
     #[test]
