@@ -73,13 +73,16 @@ fn recorded() -> (Prepared, Vec<StateAndRoad>) {
         speed_m_s: speed,
         duration_s: 4.0,
         output_rate_hz: 500.0,
-        integrator: IntegratorChoice::Dopri5(trackride_core::integrate::Dopri5Parameters {
-            rtol: 1e-6,
-            atol: 1e-6,
-            max_step_s: 0.002,
-            min_step_s: 1e-12,
-            ..Default::default()
-        }),
+        integrator: IntegratorChoice::Adaptive {
+            method: trackride_core::integrate::AdaptiveMethod::Dopri5,
+            parameters: trackride_core::integrate::AdaptiveParameters {
+                rtol: 1e-6,
+                atol: 1e-6,
+                max_step_s: 0.002,
+                min_step_s: 1e-12,
+                ..Default::default()
+            },
+        },
     };
     let mut rec = Recorder::default();
     p.run(&profiles.enveloped, &params, &mut rec).expect("run");
@@ -159,13 +162,16 @@ fn simulate_5s_moderate_road(b: Bencher) {
         speed_m_s: speed,
         duration_s: 5.0,
         output_rate_hz: 500.0,
-        integrator: IntegratorChoice::Dopri5(trackride_core::integrate::Dopri5Parameters {
-            rtol: 1e-6,
-            atol: 1e-6,
-            max_step_s: 0.002,
-            min_step_s: 1e-12,
-            ..Default::default()
-        }),
+        integrator: IntegratorChoice::Adaptive {
+            method: trackride_core::integrate::AdaptiveMethod::Dopri5,
+            parameters: trackride_core::integrate::AdaptiveParameters {
+                rtol: 1e-6,
+                atol: 1e-6,
+                max_step_s: 0.002,
+                min_step_s: 1e-12,
+                ..Default::default()
+            },
+        },
     };
     b.bench_local(|| {
         let mut s = SummaryBuilder::new(3.0, 9.81);

@@ -2,7 +2,7 @@
 //! output rate. `ScenarioSpec` is the TOML file; `Scenario` the validated run.
 
 use crate::error::SpecError;
-use crate::integrate::Dopri5Parameters;
+use crate::integrate::{AdaptiveMethod, AdaptiveParameters};
 use crate::units::M_S_PER_KMH;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -51,6 +51,11 @@ pub enum MethodSpec {
     /// Adaptive Dormand–Prince 5(4): the default, robust through bump-stop and landing impacts.
     #[default]
     Dopri5,
+    /// Adaptive Tsitouras 5(4). Where the tank stays on the ground it reaches Dopri5's
+    /// accuracy at a five times looser tolerance, in 13 % fewer evaluations (the calibrated
+    /// case files use it so); on a flying road, at the same cost, it is several times less
+    /// accurate than Dopri5 (docs/PERFORMANCE.md).
+    Tsit5,
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -59,18 +64,19 @@ pub struct IntegratorSpec {
     #[serde(default)]
     pub method: MethodSpec,
     /// RK4: the largest step, s (rounded down so whole steps fill each output interval).
-    /// Dopri5: the largest step the controller may take (outputs between steps come from
-    /// its continuous extension, with the model evaluated at each output time).
+    /// Adaptive methods: the largest step the controller may take (outputs between steps come
+    /// from its continuous extension, with the model evaluated at each output time).
     #[serde(default = "default_step")]
     pub step_s: f64,
-    /// Dopri5 relative tolerance.
+    /// Adaptive methods' relative tolerance.
     #[serde(default = "default_rtol")]
     pub rtol: f64,
-    /// Dopri5 absolute tolerance (state units: m, rad, m/s, rad/s).
+    /// Adaptive methods' absolute tolerance (state units: m, rad, m/s, rad/s).
     #[serde(default = "default_atol")]
     pub atol: f64,
-    /// Dopri5: the largest step across a contact made or lost (lift-off, landing, a stop);
-    /// absent: no limit. 1e-3 resolves the landings of a flying tank (docs/PERFORMANCE.md).
+    /// Adaptive methods: the largest step across a contact made or lost (lift-off, landing, a
+    /// stop); absent: no limit. 1e-3 resolves the landings of a flying tank
+    /// (docs/PERFORMANCE.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub event_step_s: Option<f64>,
 }
@@ -78,7 +84,7 @@ pub struct IntegratorSpec {
 impl Default for IntegratorSpec {
     fn default() -> Self {
         IntegratorSpec {
-            method: MethodSpec::Dopri5,
+            method: MethodSpec::default(),
             step_s: default_step(),
             rtol: default_rtol(),
             atol: default_atol(),
@@ -109,16 +115,20 @@ fn default_speed() -> f64 {
 fn default_duration() -> f64 {
     40.0
 }
-/// The largest step. Dopri5's outputs are interpolated, so the output interval does not bound
-/// its steps; RK4 lands on every output time, so its step is at most the output interval.
+/// The largest step. The adaptive methods' outputs are interpolated, so the output interval
+/// does not bound their steps; RK4 lands on every output time, so its step is at most the
+/// output interval.
 fn default_step() -> f64 {
     0.01
 }
-/// Dopri5 tolerances: within 0.5 % of a tenfold tighter run on every Table-2 RMS value on
-/// paper-like roads, at a third of the cost of 1e-6 (docs/PERFORMANCE.md).
+/// The default tolerances (MATLAB's `ode45` also defaults to rtol 1e-3), measured against a
+/// converged reference (Dopri5 at 1e-9, docs/PERFORMANCE.md): Dopri5 at 1e-3 is within 0.11 %
+/// on every Table-2 RMS value of the calibrated case A over 100 s, and within 0.1 % over the
+/// first 8 s of the paper's flying road. (Tsit5 matches the first at 5e-3, not the second.)
 fn default_rtol() -> f64 {
     1e-3
 }
+/// A tenth of `default_rtol` (state units: m, rad, m/s, rad/s).
 fn default_atol() -> f64 {
     1e-4
 }
@@ -129,8 +139,24 @@ fn default_rate() -> f64 {
 /// The integrator, with validated settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum IntegratorChoice {
-    Rk4 { step_s: f64 },
-    Dopri5(Dopri5Parameters),
+    Rk4 {
+        step_s: f64,
+    },
+    /// One of the adaptive 5(4) pairs: both take the same settings.
+    Adaptive {
+        method: AdaptiveMethod,
+        parameters: AdaptiveParameters,
+    },
+}
+
+impl IntegratorChoice {
+    /// The method's name in scenario files and reports ("rk4", "dopri5", "tsit5").
+    pub fn name(&self) -> &'static str {
+        match self {
+            IntegratorChoice::Rk4 { .. } => "rk4",
+            IntegratorChoice::Adaptive { method, .. } => method.name(),
+        }
+    }
 }
 
 /// A validated scenario.
@@ -146,7 +172,7 @@ pub struct Scenario {
     pub output_rate_hz: f64,
 }
 
-/// A Dopri5 relative tolerance: positive and tight enough to mean something.
+/// An adaptive method's relative tolerance: positive and tight enough to mean something.
 pub fn relative_tolerance(key: &str, rtol: f64) -> Result<f64, SpecError> {
     let rtol = positive(key, rtol)?;
     if rtol >= 0.1 {
@@ -172,23 +198,26 @@ fn positive(key: &str, x: f64) -> Result<f64, SpecError> {
 impl IntegratorSpec {
     pub fn validate(&self) -> Result<IntegratorChoice, SpecError> {
         let step_s = positive("integrator.step_s", self.step_s)?;
-        Ok(match self.method {
-            MethodSpec::Rk4 => IntegratorChoice::Rk4 { step_s },
-            MethodSpec::Dopri5 => {
-                let rtol = relative_tolerance("integrator.rtol", self.rtol)?;
-                let atol = positive("integrator.atol", self.atol)?;
-                let event_step_s = match self.event_step_s {
-                    Some(h) => positive("integrator.event_step_s", h)?,
-                    None => f64::INFINITY,
-                };
-                IntegratorChoice::Dopri5(Dopri5Parameters {
-                    rtol,
-                    atol,
-                    max_step_s: step_s,
-                    min_step_s: 1e-12,
-                    event_step_s,
-                })
-            }
+        let method = match self.method {
+            MethodSpec::Rk4 => return Ok(IntegratorChoice::Rk4 { step_s }),
+            MethodSpec::Dopri5 => AdaptiveMethod::Dopri5,
+            MethodSpec::Tsit5 => AdaptiveMethod::Tsit5,
+        };
+        let rtol = relative_tolerance("integrator.rtol", self.rtol)?;
+        let atol = positive("integrator.atol", self.atol)?;
+        let event_step_s = match self.event_step_s {
+            Some(h) => positive("integrator.event_step_s", h)?,
+            None => f64::INFINITY,
+        };
+        Ok(IntegratorChoice::Adaptive {
+            method,
+            parameters: AdaptiveParameters {
+                rtol,
+                atol,
+                max_step_s: step_s,
+                min_step_s: 1e-12,
+                event_step_s,
+            },
         })
     }
 }
@@ -210,5 +239,64 @@ impl ScenarioSpec {
             integrator,
             output_rate_hz: rate,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn integrator(toml_body: &str) -> Result<IntegratorChoice, SpecError> {
+        let spec: IntegratorSpec = toml::from_str(toml_body).expect("integrator TOML");
+        spec.validate()
+    }
+
+    fn adaptive(method: AdaptiveMethod, rtol: f64, atol: f64, event: f64) -> IntegratorChoice {
+        IntegratorChoice::Adaptive {
+            method,
+            parameters: AdaptiveParameters {
+                rtol,
+                atol,
+                max_step_s: 0.01,
+                min_step_s: 1e-12,
+                event_step_s: event,
+            },
+        }
+    }
+
+    #[test]
+    fn the_default_is_dopri5_at_1e_3_and_tsit5_takes_the_same_defaults() {
+        let dopri5 = adaptive(AdaptiveMethod::Dopri5, 1e-3, 1e-4, f64::INFINITY);
+        assert_eq!(integrator("").unwrap(), dopri5);
+        assert_eq!(IntegratorSpec::default().validate().unwrap(), dopri5);
+        let tsit5 = adaptive(AdaptiveMethod::Tsit5, 1e-3, 1e-4, f64::INFINITY);
+        assert_eq!(integrator("method = \"tsit5\"").unwrap(), tsit5);
+        assert_eq!((dopri5.name(), tsit5.name()), ("dopri5", "tsit5"));
+    }
+
+    #[test]
+    fn both_adaptive_methods_take_the_same_settings() {
+        let settings = "rtol = 1e-4\natol = 2e-5\nevent_step_s = 1e-3\n";
+        for (name, method) in [
+            ("tsit5", AdaptiveMethod::Tsit5),
+            ("dopri5", AdaptiveMethod::Dopri5),
+        ] {
+            let i = integrator(&format!("method = \"{name}\"\n{settings}")).unwrap();
+            assert_eq!(i, adaptive(method, 1e-4, 2e-5, 1e-3));
+            assert_eq!(i.name(), name);
+            let bad = integrator(&format!("method = \"{name}\"\nrtol = 0.5\n")).unwrap_err();
+            assert_eq!(bad.key, "integrator.rtol");
+        }
+        assert_eq!(
+            integrator("method = \"rk4\"\nstep_s = 0.002\n").unwrap(),
+            IntegratorChoice::Rk4 { step_s: 0.002 }
+        );
+    }
+
+    #[test]
+    fn an_unknown_method_is_refused() {
+        let err = toml::from_str::<IntegratorSpec>("method = \"tsit6\"").unwrap_err();
+        let text = err.to_string();
+        assert!(text.contains("tsit5") && text.contains("dopri5"), "{text}");
     }
 }

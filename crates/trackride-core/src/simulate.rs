@@ -1,10 +1,13 @@
 //! The simulation loop: the model driven over a terrain profile at constant speed, each output
-//! sample handed to an `Observer`. RK4 steps land on the output times; Dormand–Prince steps
-//! freely and its outputs are read from its continuous extension.
+//! sample handed to an `Observer`. RK4 steps land on the output times; the adaptive pairs
+//! (Tsit5, Dopri5) step freely and their outputs are read from their continuous extension.
 
 use crate::eom::{DOF, GasExhausted, Model, STATE, StationState};
 use crate::error::SimulationError;
-use crate::integrate::{Dopri5, IntegrationError, Integrator, IntegratorStats, OdeSystem, Rk4};
+use crate::integrate::{
+    Adaptive, AdaptiveMethod, Dopri5, IntegrationError, Integrator, IntegratorStats, OdeSystem,
+    Pair, Rk4, Tsit5,
+};
 use crate::scenario::IntegratorChoice;
 use crate::statics::StaticSolution;
 use crate::vehicle::{STATIONS, STATIONS_PER_SIDE, StationId, Vehicle};
@@ -388,9 +391,17 @@ fn drive<F: Formulation + ?Sized>(
             rate_hz,
             observer,
         )?,
-        IntegratorChoice::Dopri5(params) => {
-            march_dense_best(Dopri5::new(params), sys, y, dy, n_out, rate_hz, observer)?
-        }
+        IntegratorChoice::Adaptive {
+            method,
+            parameters: p,
+        } => match method {
+            AdaptiveMethod::Dopri5 => {
+                march_dense_best(Dopri5::new(p), sys, y, dy, n_out, rate_hz, observer)?
+            }
+            AdaptiveMethod::Tsit5 => {
+                march_dense_best(Tsit5::new(p), sys, y, dy, n_out, rate_hz, observer)?
+            }
+        },
     };
     Ok(RunStats {
         integrator,
@@ -417,8 +428,8 @@ fn march<I: Integrator<STATE>, F: Formulation + ?Sized>(
 
 /// `march_dense` in the AVX2 build where the CPU has it: the integrator's sums over the 34
 /// states run 4 wide instead of 2. No FMA, so the results are bit-identical either way.
-fn march_dense_best<F: Formulation + ?Sized>(
-    int: Dopri5<STATE>,
+fn march_dense_best<P: Pair, F: Formulation + ?Sized>(
+    int: Adaptive<P, STATE>,
     sys: &mut Driven<F>,
     y: [f64; STATE],
     dy: [f64; STATE],
@@ -436,8 +447,8 @@ fn march_dense_best<F: Formulation + ?Sized>(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn march_dense_avx2<F: Formulation + ?Sized>(
-    int: Dopri5<STATE>,
+unsafe fn march_dense_avx2<P: Pair, F: Formulation + ?Sized>(
+    int: Adaptive<P, STATE>,
     sys: &mut Driven<F>,
     y: [f64; STATE],
     dy: [f64; STATE],
@@ -453,8 +464,8 @@ unsafe fn march_dense_avx2<F: Formulation + ?Sized>(
 /// sample that does not fall on a step end), so every output is the model's exact response to
 /// the interpolated state.
 #[inline(always)]
-fn march_dense<F: Formulation + ?Sized>(
-    mut int: Dopri5<STATE>,
+fn march_dense<P: Pair, F: Formulation + ?Sized>(
+    mut int: Adaptive<P, STATE>,
     sys: &mut Driven<F>,
     mut y: [f64; STATE],
     mut dy: [f64; STATE],
@@ -504,7 +515,7 @@ fn march_dense<F: Formulation + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::integrate::Dopri5Parameters;
+    use crate::integrate::AdaptiveParameters;
 
     /// Every output of a run, as bits.
     #[derive(Default)]
@@ -522,9 +533,8 @@ mod tests {
     }
 
     /// The vector build of the loop (taken on this CPU if it has AVX2) and the portable one
-    /// give the same run, bit for bit, on a rough road.
-    #[test]
-    fn every_build_of_the_loop_gives_the_same_run() {
+    /// give the same run, bit for bit, on a rough road, with either adaptive pair.
+    fn every_build_of_the_loop_gives_the_same_run<P: Pair>() {
         let vehicle = crate::vehicle::VehicleSpec::default().validate().unwrap();
         let p = crate::Prepared::new(vehicle).unwrap();
         let z: Vec<f64> = (0..4000)
@@ -543,10 +553,10 @@ mod tests {
             };
             let (y, mut dy) = ([0.0; STATE], [0.0; STATE]);
             sys.rhs(0.0, &y, &mut dy).map_err(|_| ()).unwrap();
-            let int = Dopri5::new(Dopri5Parameters {
+            let int = Adaptive::<P, STATE>::new(AdaptiveParameters {
                 rtol: 1e-3,
                 atol: 1e-4,
-                ..Dopri5Parameters::default()
+                ..AdaptiveParameters::default()
             });
             let mut bits = Bits::default();
             let (n_out, rate) = (5000, 500.0);
@@ -560,7 +570,21 @@ mod tests {
         let (fast, fast_bits) = run(false);
         let (portable, portable_bits) = run(true);
         assert_eq!(fast, portable);
-        assert!(fast.steps > 500, "a real run: {fast:?}");
-        assert!(fast_bits == portable_bits, "the outputs differ");
+        assert!(fast.steps > 500, "{}: a real run: {fast:?}", P::NAME);
+        assert!(
+            fast_bits == portable_bits,
+            "{}: the outputs differ",
+            P::NAME
+        );
+    }
+
+    #[test]
+    fn every_build_of_the_dopri5_loop_gives_the_same_run() {
+        every_build_of_the_loop_gives_the_same_run::<crate::integrate::DormandPrince>();
+    }
+
+    #[test]
+    fn every_build_of_the_tsit5_loop_gives_the_same_run() {
+        every_build_of_the_loop_gives_the_same_run::<crate::integrate::Tsitouras>();
     }
 }

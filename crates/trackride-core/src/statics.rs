@@ -300,7 +300,9 @@ mod tests {
     /// evaluations, kinks included.
     #[test]
     fn illinois_root_matches_bisection_in_few_evaluations() {
-        let cases: [(fn(f64) -> f64, f64, f64); 3] = [
+        // (the function, and a bracket)
+        type Case = (fn(f64) -> f64, f64, f64);
+        let cases: [Case; 3] = [
             (|x| x * x * x - 2.0, 0.0, 3.0),
             (|x| (x - 1.0).max(0.0) * 1e4 + x - 1.2, 0.0, 2.0),
             (|x| (x - 0.7).sin() + 1e-3 * (x - 0.7), -0.5, 1.5),

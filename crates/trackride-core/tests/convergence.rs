@@ -1,11 +1,12 @@
-//! Convergence of the default integration settings (issue 2 point 4): tightening the adaptive
-//! tolerances ten times, or halving the RK4 step, changes each Table-2 RMS value by < 0.5 %.
+//! Convergence of the default integration settings (issue 2 point 4): tightening the default
+//! adaptive method's tolerances ten times, or halving the RK4 step, changes each Table-2 RMS
+//! value by < 0.5 %.
 //!
 //! On the paper's default road (class H level, σ² = 0.064 m²) the tank flies and its response
 //! is chaotic: nearby trajectories separate with an e-folding time of about 1.2 s, so RMS values
 //! over 40 s carry a 1-2 % statistical scatter between *any* two integrator settings, however
 //! tight. There convergence is checked at tight tolerances over the first 8 s, before the
-//! separation grows (at the default 1e-3 the runs part within that window); on a drivable
+//! separation grows (at the default tolerance the runs part within that window); on a drivable
 //! class-E-level road the default settings are checked over the full 40 s.
 
 mod common;
@@ -34,7 +35,7 @@ fn default_tolerance_is_converged_on_a_drivable_road() {
     assert_close(
         &a,
         &b,
-        "dopri5 default vs tenfold tighter, class-E road, 40 s",
+        "default settings vs tenfold tighter, class-E road, 40 s",
     );
 }
 
@@ -60,9 +61,9 @@ fn tight_tolerances_converge_on_the_paper_road_before_chaos() {
     let p = prepared(VehicleSpec::default());
     let road = terrain("", 100.0); // the scenario defaults: the paper's road
     // Trajectories separate exponentially here, so only tight tolerances keep two runs together
-    // for 8 s: at the defaults (1e-3) they part within the window whatever the step limits.
-    let (a, _) = run(&p, &road, &params(8.0, dopri(1e-6)));
-    let (b, _) = run(&p, &road, &params(8.0, dopri(1e-7)));
+    // for 8 s: at the default tolerance they part within the window whatever the step limits.
+    let (a, _) = run(&p, &road, &params(8.0, default_method(1e-6)));
+    let (b, _) = run(&p, &road, &params(8.0, default_method(1e-7)));
     // the window is full of the non-smooth events the adaptive method must step through
     let contacts: u64 = a
         .stations
@@ -73,5 +74,5 @@ fn tight_tolerances_converge_on_the_paper_road_before_chaos() {
         contacts > 50,
         "expected stop contacts and lift-off on the paper road, got {contacts}"
     );
-    assert_close(&a, &b, "dopri5 1e-6 vs 1e-7, paper road, 8 s");
+    assert_close(&a, &b, "default method at 1e-6 vs 1e-7, paper road, 8 s");
 }

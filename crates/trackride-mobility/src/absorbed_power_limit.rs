@@ -5,7 +5,7 @@
 use crate::course::Course;
 use crate::error::{MobilityError, invalid, positive};
 use crate::search::{Limit, LimitSearch};
-use trackride_core::integrate::Dopri5Parameters;
+use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
 use trackride_core::{Observer, Prepared, RunParameters, Sample, SimulationError};
@@ -26,19 +26,22 @@ pub struct AbsorbedPowerParameters {
 }
 
 impl Default for AbsorbedPowerParameters {
-    /// Four seeds of 20 s each (80 s of ride per speed), the scenario's Dopri5 settings.
+    /// Four seeds of 20 s each (80 s of ride per speed), Dopri5 at 1e-6 with steps ≤ 2 ms.
     fn default() -> AbsorbedPowerParameters {
         AbsorbedPowerParameters {
             seeds: vec![1, 2, 3, 4],
             statistics_s: 20.0,
             output_rate_hz: 500.0,
-            integrator: IntegratorChoice::Dopri5(Dopri5Parameters {
-                rtol: 1e-6,
-                atol: 1e-6,
-                max_step_s: 0.002,
-                min_step_s: 1e-12,
-                event_step_s: f64::INFINITY,
-            }),
+            integrator: IntegratorChoice::Adaptive {
+                method: AdaptiveMethod::Dopri5,
+                parameters: AdaptiveParameters {
+                    rtol: 1e-6,
+                    atol: 1e-6,
+                    max_step_s: 0.002,
+                    min_step_s: 1e-12,
+                    event_step_s: f64::INFINITY,
+                },
+            },
             threshold_w: SIX_WATTS,
         }
     }

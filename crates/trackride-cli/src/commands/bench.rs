@@ -12,8 +12,8 @@ use serde_json::json;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
-use trackride_core::integrate::Dopri5Parameters;
-use trackride_core::scenario::IntegratorChoice;
+use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
+use trackride_core::scenario::{IntegratorChoice, IntegratorSpec};
 use trackride_core::{Prepared, RunParameters, RunStats, Summary, SummaryBuilder, simulate};
 use trackride_terrain::{Profile, TerrainProfiles};
 
@@ -27,9 +27,14 @@ pub struct Args {
     /// Timed runs of each variant; the report shows medians.
     #[arg(long, default_value_t = 5, value_name = "N")]
     repeats: usize,
-    /// Dopri5 with rtol = TOL, atol = TOL/10 instead of the scenario's integrator.
+    /// The scenario's adaptive method (or `--method`; from an RK4 scenario, the default
+    /// tsit5) with rtol = TOL, atol = TOL/10.
     #[arg(long, value_name = "TOL", conflicts_with = "rk4_step")]
     tolerance: Option<f64>,
+    /// This adaptive pair instead of the scenario's, with the scenario's settings (from an RK4
+    /// scenario: the default tolerances).
+    #[arg(long, value_name = "METHOD", conflicts_with = "rk4_step")]
+    method: Option<Method>,
     /// Fixed-step RK4 with this step, s, instead of the scenario's integrator.
     #[arg(long, value_name = "S")]
     rk4_step: Option<f64>,
@@ -39,10 +44,12 @@ pub struct Args {
     /// Skip the naive baseline.
     #[arg(long)]
     no_baseline: bool,
-    /// Also compare the Table-2 RMS values with a Dopri5 run at a tenfold tighter tolerance.
+    /// Also compare the Table-2 RMS values with the same method at a tenfold tighter tolerance
+    /// (an RK4 run with Dopri5 at 1e-7).
     #[arg(long)]
     accuracy: bool,
-    /// Print the accuracy-versus-cost table (RK4 steps and Dopri5 tolerances) instead.
+    /// Print the accuracy-versus-cost table (RK4 steps, Dopri5 and Tsit5 tolerances, against
+    /// Dopri5 at 1e-9) instead.
     #[arg(long, conflicts_with = "sweep")]
     curve: bool,
     /// Run N cases (seeds 1..=N, no files written) on one thread and on `--threads`.
@@ -68,20 +75,52 @@ fn positive(flag: &str, x: f64) -> Result<f64> {
     }
 }
 
-/// Dopri5 at rtol = `tol` and atol = `tol`/10 (the ratio of the scenario defaults), keeping
-/// `base`'s limit on steps across contacts when it is Dopri5.
-fn dopri5(base: &IntegratorChoice, tol: f64, max_step_s: f64) -> IntegratorChoice {
+/// An adaptive pair, as named on the command line.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Method {
+    Dopri5,
+    Tsit5,
+}
+
+impl From<Method> for AdaptiveMethod {
+    fn from(m: Method) -> Self {
+        match m {
+            Method::Dopri5 => AdaptiveMethod::Dopri5,
+            Method::Tsit5 => AdaptiveMethod::Tsit5,
+        }
+    }
+}
+
+/// `method` at rtol = `tol` and atol = `tol`/10 (the ratio of the scenario defaults), keeping
+/// `base`'s limit on steps across contacts when it is adaptive.
+fn adaptive(
+    method: AdaptiveMethod,
+    base: &IntegratorChoice,
+    tol: f64,
+    max_step_s: f64,
+) -> IntegratorChoice {
     let event_step_s = match base {
-        IntegratorChoice::Dopri5(d) => d.event_step_s,
+        IntegratorChoice::Adaptive { parameters, .. } => parameters.event_step_s,
         IntegratorChoice::Rk4 { .. } => f64::INFINITY,
     };
-    IntegratorChoice::Dopri5(Dopri5Parameters {
-        rtol: tol,
-        atol: tol / 10.0,
-        max_step_s,
-        event_step_s,
-        ..Dopri5Parameters::default()
-    })
+    IntegratorChoice::Adaptive {
+        method,
+        parameters: AdaptiveParameters {
+            rtol: tol,
+            atol: tol / 10.0,
+            max_step_s,
+            event_step_s,
+            ..AdaptiveParameters::default()
+        },
+    }
+}
+
+/// The scenario files' default adaptive method and settings.
+fn default_adaptive() -> (AdaptiveMethod, AdaptiveParameters) {
+    match IntegratorSpec::default().validate() {
+        Ok(IntegratorChoice::Adaptive { method, parameters }) => (method, parameters),
+        _ => unreachable!("the default integrator is adaptive with valid settings"),
+    }
 }
 
 /// A tolerance in the fewest digits that name it (1e-5, not 1.0000000000000002e-5).
@@ -95,14 +134,15 @@ fn short(x: f64) -> String {
 fn describe(i: &IntegratorChoice) -> String {
     match i {
         IntegratorChoice::Rk4 { step_s } => format!("rk4 step {} ms", step_s * 1e3),
-        IntegratorChoice::Dopri5(p) => {
+        IntegratorChoice::Adaptive { parameters: p, .. } => {
             let events = if p.event_step_s.is_finite() {
                 format!(", {} ms across contacts", p.event_step_s * 1e3)
             } else {
                 String::new()
             };
             format!(
-                "dopri5 rtol {} atol {} max step {} ms{events}",
+                "{} rtol {} atol {} max step {} ms{events}",
+                i.name(),
                 short(p.rtol),
                 short(p.atol),
                 p.max_step_s * 1e3
@@ -326,14 +366,33 @@ fn load(a: &Args) -> Result<Case> {
     if let Some(seed) = a.seed {
         sc.terrain.seed = seed;
     }
-    let max_step = match sc.integrator {
-        IntegratorChoice::Rk4 { step_s } => step_s,
-        IntegratorChoice::Dopri5(p) => p.max_step_s,
-    };
-    if let Some(tol) = a.tolerance {
-        let tol = trackride_core::scenario::relative_tolerance("--tolerance", tol)
-            .map_err(|e| anyhow!("{}: {}", e.key, e.reason))?;
-        sc.integrator = dopri5(&sc.integrator, tol, max_step);
+    if a.method.is_some() || a.tolerance.is_some() {
+        // from RK4: the default method and tolerances, with its step as the largest
+        let (method, parameters) = match sc.integrator {
+            IntegratorChoice::Adaptive { method, parameters } => (method, parameters),
+            IntegratorChoice::Rk4 { step_s } => {
+                let (method, parameters) = default_adaptive();
+                let parameters = AdaptiveParameters {
+                    max_step_s: step_s,
+                    ..parameters
+                };
+                (method, parameters)
+            }
+        };
+        let method = a.method.map_or(method, AdaptiveMethod::from);
+        let parameters = match a.tolerance {
+            Some(tol) => {
+                let tol = trackride_core::scenario::relative_tolerance("--tolerance", tol)
+                    .map_err(|e| anyhow!("{}: {}", e.key, e.reason))?;
+                AdaptiveParameters {
+                    rtol: tol,
+                    atol: tol / 10.0,
+                    ..parameters
+                }
+            }
+            None => parameters,
+        };
+        sc.integrator = IntegratorChoice::Adaptive { method, parameters };
     }
     if let Some(h) = a.rk4_step {
         sc.integrator = IntegratorChoice::Rk4 {
@@ -390,10 +449,15 @@ pub fn run(a: Args) -> Result<()> {
         Some(time_variant(&case, a.repeats, true, false)?)
     };
     let accuracy = if a.accuracy {
-        // both tolerances tenfold tighter; RK4 against Dopri5 at 1e-7
+        // the same method at both tolerances tenfold tighter; RK4 against Dopri5 at 1e-7
         let integrator = match p.integrator {
-            IntegratorChoice::Dopri5(d) => IntegratorChoice::Dopri5(d.tightened(10.0)),
-            IntegratorChoice::Rk4 { .. } => dopri5(&p.integrator, 1e-7, 0.01),
+            IntegratorChoice::Adaptive { method, parameters } => IntegratorChoice::Adaptive {
+                method,
+                parameters: parameters.tightened(10.0),
+            },
+            IntegratorChoice::Rk4 { .. } => {
+                adaptive(AdaptiveMethod::Dopri5, &p.integrator, 1e-7, 0.01)
+            }
         };
         let reference = RunParameters { integrator, ..*p };
         let road = case.terrain(case.seed())?;
@@ -429,6 +493,7 @@ pub fn run(a: Args) -> Result<()> {
         "scenario": case.name,
         "duration_s": p.duration_s,
         "integrator": describe(&p.integrator),
+        "method": p.integrator.name(),
         "output_rate_hz": p.output_rate_hz,
         "machine": machine(),
         "repeats": a.repeats,
@@ -506,26 +571,42 @@ pub fn run(a: Args) -> Result<()> {
     Ok(())
 }
 
-/// Error of the Table-2 RMS values against Dopri5 at 1e-9, and the integration time, for
-/// RK4 at several steps and Dopri5 at several tolerances.
-fn curve(case: &Case, a: &Args) -> Result<()> {
-    let p = &case.params;
-    let road = case.terrain(case.seed())?;
-    let reference = RunParameters {
-        integrator: dopri5(&p.integrator, 1e-9, 0.01),
-        ..*p
-    };
-    let (r, _) = case.run(&road.enveloped, &reference, false)?;
-    let r = r.finish();
+/// The rows of the accuracy-versus-cost table: RK4 at several steps, Dopri5 and Tsit5 at
+/// several tolerances (atol = rtol/10, steps of at most 10 ms, `base`'s limit across
+/// contacts).
+fn curve_settings(base: &IntegratorChoice) -> Vec<IntegratorChoice> {
     let mut settings: Vec<IntegratorChoice> = [0.0005, 0.001, 0.002]
         .iter()
         .map(|&h| IntegratorChoice::Rk4 { step_s: h })
         .collect();
-    settings.extend(
-        [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
-            .iter()
-            .map(|&t| dopri5(&p.integrator, t, 0.01)),
-    );
+    let pairs: [(AdaptiveMethod, &[f64]); 2] = [
+        (
+            AdaptiveMethod::Dopri5,
+            &[1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8],
+        ),
+        (
+            AdaptiveMethod::Tsit5,
+            &[1e-2, 5e-3, 2e-3, 1e-3, 1e-4, 1e-5, 1e-6],
+        ),
+    ];
+    for (method, tolerances) in pairs {
+        settings.extend(tolerances.iter().map(|&t| adaptive(method, base, t, 0.01)));
+    }
+    settings
+}
+
+/// Error of the Table-2 RMS values against Dopri5 at 1e-9, and the integration time, for
+/// each of `curve_settings`; the row of the scenario's own settings is marked.
+fn curve(case: &Case, a: &Args) -> Result<()> {
+    let p = &case.params;
+    let road = case.terrain(case.seed())?;
+    let reference = RunParameters {
+        integrator: adaptive(AdaptiveMethod::Dopri5, &p.integrator, 1e-9, 0.01),
+        ..*p
+    };
+    let (r, _) = case.run(&road.enveloped, &reference, false)?;
+    let r = r.finish();
+    let settings = curve_settings(&p.integrator);
     let mut rows = Vec::new();
     if !a.json {
         println!(
@@ -535,11 +616,13 @@ fn curve(case: &Case, a: &Args) -> Result<()> {
             describe(&reference.integrator)
         );
         println!(
-            "  {:<42} {:>9} {:>10} {:>9} {:>9} {:>9}",
-            "integrator", "wall ms", "evals", "driver %", "pitch %", "roll %"
+            "  {:<50} {:>9} {:>10} {:>9} {:>9} {:>9}",
+            "integrator (* the scenario's)", "wall ms", "evals", "driver %", "pitch %", "roll %"
         );
     }
     for integrator in settings {
+        let own = integrator == p.integrator;
+        let mark = if own { '*' } else { ' ' };
         let params = RunParameters { integrator, ..*p };
         let mut times = Vec::new();
         let mut last = None;
@@ -556,21 +639,21 @@ fn curve(case: &Case, a: &Args) -> Result<()> {
                 let ms = median(times) * 1e3;
                 if !a.json {
                     println!(
-                        "  {label:<42} {ms:>9.1} {:>10} {:>9.4} {:>9.4} {:>9.4}",
+                        "{mark} {label:<50} {ms:>9.1} {:>10} {:>9.4} {:>9.4} {:>9.4}",
                         st.integrator.rhs_evaluations,
                         e[0] * 100.0,
                         e[1] * 100.0,
                         e[2] * 100.0
                     );
                 }
-                rows.push(json!({ "integrator": label, "wall_ms": ms, "rhs_evaluations": st.integrator.rhs_evaluations,
+                rows.push(json!({ "integrator": label, "scenario_settings": own, "wall_ms": ms, "rhs_evaluations": st.integrator.rhs_evaluations,
                     "driver_acc_rms_rel": e[0], "pitch_acc_rms_rel": e[1], "roll_acc_rms_rel": e[2] }));
             }
             Err(e) => {
                 if !a.json {
-                    println!("  {label:<42} failed: {e}");
+                    println!("{mark} {label:<50} failed: {e}");
                 }
-                rows.push(json!({ "integrator": label, "error": e.to_string() }));
+                rows.push(json!({ "integrator": label, "scenario_settings": own, "error": e.to_string() }));
             }
         }
     }
@@ -718,13 +801,31 @@ mod tests {
         assert!(product.terrain_s > 0.0 && product.integration_s > 0.0);
     }
 
+    fn adaptive_settings(c: &Case) -> (AdaptiveMethod, AdaptiveParameters) {
+        match c.params.integrator {
+            IntegratorChoice::Adaptive { method, parameters } => (method, parameters),
+            IntegratorChoice::Rk4 { .. } => panic!("expected an adaptive method"),
+        }
+    }
+
     #[test]
     fn overrides_select_the_integrator_and_bad_values_are_refused() {
+        // the built-in case A: dopri5 at 1e-3, 1 ms across contacts
+        let (method, scenario) = adaptive_settings(&case(&[]));
+        assert_eq!(method, AdaptiveMethod::Dopri5);
+        assert_eq!((scenario.rtol, scenario.atol), (1e-3, 1e-4));
         let c = case(&["--tolerance", "1e-4", "--duration", "5"]);
         assert_eq!(c.params.duration_s, 5.0);
-        assert!(
-            matches!(c.params.integrator, IntegratorChoice::Dopri5(p) if p.rtol == 1e-4 && p.atol == 1e-5)
-        );
+        let (method, p) = adaptive_settings(&c);
+        assert_eq!(method, AdaptiveMethod::Dopri5);
+        assert_eq!((p.rtol, p.atol), (1e-4, 1e-5));
+        assert_eq!((p.max_step_s, p.event_step_s), (0.01, 1e-3));
+        // --method keeps the scenario's settings, or takes --tolerance's
+        let (method, p) = adaptive_settings(&case(&["--method", "tsit5"]));
+        assert_eq!((method, p), (AdaptiveMethod::Tsit5, scenario));
+        let (method, p) = adaptive_settings(&case(&["--method", "tsit5", "--tolerance", "5e-3"]));
+        assert_eq!(method, AdaptiveMethod::Tsit5);
+        assert_eq!((p.rtol, p.atol, p.event_step_s), (5e-3, 5e-4, 1e-3));
         let c = case(&["--rk4-step", "0.001"]);
         assert_eq!(c.params.integrator, IntegratorChoice::Rk4 { step_s: 0.001 });
         for bad in [
@@ -738,5 +839,17 @@ mod tests {
                 .expect("refused");
             assert!(err.to_string().contains("--"), "{err}");
         }
+    }
+
+    /// The curve covers all three methods against the same reference, and the default
+    /// settings are one of its rows (the one marked on the built-in case).
+    #[test]
+    fn the_curve_holds_every_method_and_the_default_row() {
+        let base = case(&[]).params.integrator;
+        let rows = curve_settings(&base);
+        let count = |name: &str| rows.iter().filter(|r| r.name() == name).count();
+        assert_eq!((count("rk4"), count("dopri5"), count("tsit5")), (3, 9, 7));
+        assert_eq!(rows.iter().filter(|r| **r == base).count(), 1);
+        assert!(rows.contains(&adaptive(AdaptiveMethod::Dopri5, &base, 1e-3, 0.01)));
     }
 }

@@ -192,12 +192,12 @@ pub fn run(a: Args) -> Result<()> {
     let post_s = t_post.elapsed().as_secs_f64();
     csv.commit().context("writing timeseries.csv")?;
 
-    let (method, step) = match sc.integrator {
-        IntegratorChoice::Rk4 { step_s } => ("rk4", json!({ "step_s": step_s })),
-        IntegratorChoice::Dopri5(p) => (
-            "dopri5",
-            json!({ "rtol": p.rtol, "atol": p.atol, "max_step_s": p.max_step_s }),
-        ),
+    let method = sc.integrator.name();
+    let step = match sc.integrator {
+        IntegratorChoice::Rk4 { step_s } => json!({ "step_s": step_s }),
+        IntegratorChoice::Adaptive { parameters: p, .. } => {
+            json!({ "rtol": p.rtol, "atol": p.atol, "max_step_s": p.max_step_s })
+        }
     };
     let mut report = serde_json::to_value(&summary)?;
     let obj = report

@@ -1,13 +1,37 @@
 //! Time integrators for `ẏ = f(t, y)` on fixed-size stack arrays: classic fixed-step RK4
-//! and adaptive Dormand–Prince 5(4). Through `Integrator::advance` both land exactly on
-//! requested times and hand back f(t, y) there; Dormand–Prince can also step freely and be
-//! read between steps by its continuous extension (`Dopri5::step`, `Dopri5::interpolate`).
+//! and one adaptive 5(4) engine with two pairs, Tsitouras' (`Tsit5`, the scenario default)
+//! and Dormand–Prince's (`Dopri5`). Through `Integrator::advance` all land exactly on
+//! requested times and hand back f(t, y) there; the adaptive ones can also step freely and be
+//! read between steps by their continuous extension (`Adaptive::step`, `Adaptive::interpolate`).
 
-mod dopri5;
+mod adaptive;
+mod dormand_prince;
 mod rk4;
+mod tsitouras;
 
-pub use dopri5::{Dopri5, Dopri5Parameters};
+pub use adaptive::{Adaptive, AdaptiveParameters, Pair};
+pub use dormand_prince::{Dopri5, DormandPrince};
 pub use rk4::Rk4;
+pub use tsitouras::{Tsit5, Tsitouras};
+
+/// Which pair the adaptive engine uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AdaptiveMethod {
+    /// Dormand–Prince 5(4).
+    Dopri5,
+    /// Tsitouras 5(4).
+    Tsit5,
+}
+
+impl AdaptiveMethod {
+    /// The method's name in scenario files and reports ("dopri5", "tsit5").
+    pub fn name(self) -> &'static str {
+        match self {
+            AdaptiveMethod::Dopri5 => DormandPrince::NAME,
+            AdaptiveMethod::Tsit5 => Tsitouras::NAME,
+        }
+    }
+}
 
 /// A first-order system. `rhs` writes f(t, y) into `dy`.
 pub trait OdeSystem<const N: usize> {

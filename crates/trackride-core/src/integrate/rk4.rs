@@ -76,7 +76,7 @@ impl<const N: usize> Integrator<N> for Rk4 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Dopri5, Dopri5Parameters};
+    use super::super::{AdaptiveParameters, Dopri5};
     use super::*;
 
     struct Decay;
@@ -109,7 +109,7 @@ mod tests {
     #[test]
     fn one_step_per_output_interval_when_the_step_equals_it() {
         assert_eq!(steps_over(Rk4::new(0.002), 100_000), 100_000);
-        let p = Dopri5Parameters {
+        let p = AdaptiveParameters {
             rtol: 1e-6,
             atol: 1e-9,
             max_step_s: 0.002,

@@ -2,6 +2,7 @@
 //! runs that record every sample.
 #![allow(dead_code)]
 
+use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Prepared, Recorder, RunParameters, Summary};
@@ -43,24 +44,44 @@ pub fn default_integrator() -> IntegratorChoice {
         .expect("the default integrator settings are valid")
 }
 
-/// Dopri5 with both tolerances tenfold tighter than `i`'s.
+/// The same adaptive method with both tolerances tenfold tighter than `i`'s; RK4 at half
+/// the step.
 pub fn tighter(i: IntegratorChoice) -> IntegratorChoice {
     match i {
-        IntegratorChoice::Dopri5(d) => IntegratorChoice::Dopri5(d.tightened(10.0)),
+        IntegratorChoice::Adaptive { method, parameters } => IntegratorChoice::Adaptive {
+            method,
+            parameters: parameters.tightened(10.0),
+        },
         IntegratorChoice::Rk4 { step_s } => IntegratorChoice::Rk4 {
             step_s: step_s / 2.0,
         },
     }
 }
 
+/// `method` at rtol = atol = `rtol`, steps of at most 2 ms.
+pub fn adaptive(method: AdaptiveMethod, rtol: f64) -> IntegratorChoice {
+    IntegratorChoice::Adaptive {
+        method,
+        parameters: AdaptiveParameters {
+            rtol,
+            atol: rtol,
+            max_step_s: 0.002,
+            min_step_s: 1e-12,
+            event_step_s: f64::INFINITY,
+        },
+    }
+}
+
 pub fn dopri(rtol: f64) -> IntegratorChoice {
-    IntegratorChoice::Dopri5(trackride_core::integrate::Dopri5Parameters {
-        rtol,
-        atol: rtol,
-        max_step_s: 0.002,
-        min_step_s: 1e-12,
-        event_step_s: f64::INFINITY,
-    })
+    adaptive(AdaptiveMethod::Dopri5, rtol)
+}
+
+/// The default method (`default_integrator`'s) at rtol = atol = `rtol`, steps ≤ 2 ms.
+pub fn default_method(rtol: f64) -> IntegratorChoice {
+    match default_integrator() {
+        IntegratorChoice::Adaptive { method, .. } => adaptive(method, rtol),
+        IntegratorChoice::Rk4 { .. } => panic!("the default integrator is adaptive"),
+    }
 }
 
 pub fn run(p: &Prepared, profile: &Profile, params: &RunParameters) -> (Summary, Recorder) {
