@@ -73,16 +73,12 @@ fn recorded() -> (Prepared, Vec<StateAndRoad>) {
         speed_m_s: speed,
         duration_s: 4.0,
         output_rate_hz: 500.0,
-        integrator: IntegratorChoice::Adaptive {
-            method: trackride_core::integrate::AdaptiveMethod::Dopri5,
-            parameters: trackride_core::integrate::AdaptiveParameters {
-                rtol: 1e-6,
-                atol: 1e-6,
-                max_step_s: 0.002,
-                min_step_s: 1e-12,
-                ..Default::default()
-            },
-        },
+        integrator: IntegratorChoice::dopri5(trackride_core::integrate::AdaptiveParameters {
+            rtol: 1e-6,
+            atol: 1e-6,
+            max_step_s: 0.002,
+            ..trackride_core::integrate::AdaptiveParameters::default()
+        }),
     };
     let mut rec = Recorder::default();
     p.run(&profiles.enveloped, &params, &mut rec).expect("run");
@@ -162,16 +158,12 @@ fn simulate_5s_moderate_road(b: Bencher) {
         speed_m_s: speed,
         duration_s: 5.0,
         output_rate_hz: 500.0,
-        integrator: IntegratorChoice::Adaptive {
-            method: trackride_core::integrate::AdaptiveMethod::Dopri5,
-            parameters: trackride_core::integrate::AdaptiveParameters {
-                rtol: 1e-6,
-                atol: 1e-6,
-                max_step_s: 0.002,
-                min_step_s: 1e-12,
-                ..Default::default()
-            },
-        },
+        integrator: IntegratorChoice::dopri5(trackride_core::integrate::AdaptiveParameters {
+            rtol: 1e-6,
+            atol: 1e-6,
+            max_step_s: 0.002,
+            ..trackride_core::integrate::AdaptiveParameters::default()
+        }),
     };
     b.bench_local(|| {
         let mut s = SummaryBuilder::new(3.0, 9.81);

@@ -150,6 +150,14 @@ pub enum IntegratorChoice {
 }
 
 impl IntegratorChoice {
+    /// Dormand–Prince with these settings (the reference runs and the fixed-setting studies).
+    pub fn dopri5(parameters: AdaptiveParameters) -> Self {
+        IntegratorChoice::Adaptive {
+            method: AdaptiveMethod::Dopri5,
+            parameters,
+        }
+    }
+
     /// The method's name in scenario files and reports ("rk4", "dopri5", "tsit5").
     pub fn name(&self) -> &'static str {
         match self {

@@ -85,7 +85,7 @@ fn solve_arm(v: &Vehicle, s: &Station, h: f64) -> Result<f64, StaticError> {
 
 /// The root of `f`, increasing through zero on [lo, hi] (f_lo < 0 < f_hi), to a few ulp:
 /// regula falsi with the Illinois modification (superlinear; the kinks of a stop contact or
-/// lift-off only slow it), falling back to halving where the secant leaves the bracket.
+/// lift-off only slow it), halving where the secant crawls.
 /// About a dozen evaluations where bisection takes 55.
 fn increasing_root(
     mut lo: f64,
@@ -105,7 +105,7 @@ fn increasing_root(
             break; // a few ulp: as far as the residual's rounding can tell
         }
         let mid = 0.5 * (lo + hi);
-        let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+        let secant = lo - f_lo * width / (f_hi - f_lo);
         // where the secant has not halved the bracket in two tries it is crawling (a kink):
         // halve instead, so it never takes more than twice bisection's evaluations
         let crawling = width > 0.5 * widths[0];

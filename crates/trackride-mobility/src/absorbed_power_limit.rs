@@ -5,7 +5,7 @@
 use crate::course::Course;
 use crate::error::{MobilityError, invalid, positive};
 use crate::search::{Limit, LimitSearch};
-use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
 use trackride_core::{Observer, Prepared, RunParameters, Sample, SimulationError};
@@ -32,16 +32,12 @@ impl Default for AbsorbedPowerParameters {
             seeds: vec![1, 2, 3, 4],
             statistics_s: 20.0,
             output_rate_hz: 500.0,
-            integrator: IntegratorChoice::Adaptive {
-                method: AdaptiveMethod::Dopri5,
-                parameters: AdaptiveParameters {
-                    rtol: 1e-6,
-                    atol: 1e-6,
-                    max_step_s: 0.002,
-                    min_step_s: 1e-12,
-                    event_step_s: f64::INFINITY,
-                },
-            },
+            integrator: IntegratorChoice::dopri5(AdaptiveParameters {
+                rtol: 1e-6,
+                atol: 1e-6,
+                max_step_s: 0.002,
+                ..AdaptiveParameters::default()
+            }),
             threshold_w: SIX_WATTS,
         }
     }

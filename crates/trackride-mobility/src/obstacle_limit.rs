@@ -8,7 +8,7 @@ use crate::error::{MobilityError, positive};
 use crate::lowpass::{FilterPhase, SHOCK_CORNER_HZ};
 use crate::search::{Limit, LimitSearch};
 use crate::shock::{ShockMetrics, ShockRecorder};
-use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
 use trackride_core::{Prepared, RunParameters};
@@ -54,16 +54,12 @@ impl ObstacleCrossing {
                 pitch_m: DEFAULT_PITCH_M,
             },
             output_rate_hz: 1000.0,
-            integrator: IntegratorChoice::Adaptive {
-                method: AdaptiveMethod::Dopri5,
-                parameters: AdaptiveParameters {
-                    rtol: 1e-6,
-                    atol: 1e-6,
-                    max_step_s: 0.002,
-                    min_step_s: 1e-12,
-                    event_step_s: f64::INFINITY,
-                },
-            },
+            integrator: IntegratorChoice::dopri5(AdaptiveParameters {
+                rtol: 1e-6,
+                atol: 1e-6,
+                max_step_s: 0.002,
+                ..AdaptiveParameters::default()
+            }),
             corner_hz: SHOCK_CORNER_HZ,
             phase: FilterPhase::Causal,
             threshold_g: TWO_AND_A_HALF_G,

@@ -6,7 +6,7 @@ use crate::formulation::Formulation;
 use crate::run::free_motion;
 use std::f64::consts::PI;
 use trackride_core::eom::{DOF, STATE};
-use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::{Observer, Sample};
 
@@ -120,16 +120,13 @@ pub fn free_decay_peak_hz<F: Formulation>(model: &F, e: &FreeDecay) -> Result<f6
     for (y, s) in y0.iter_mut().zip(&e.shape) {
         *y = amplitude * s / max;
     }
-    let integrator = IntegratorChoice::Adaptive {
-        method: AdaptiveMethod::Dopri5,
-        parameters: AdaptiveParameters {
-            rtol: 1e-10,
-            atol: 1e-10,
-            max_step_s: 1e-3,
-            min_step_s: 1e-14,
-            event_step_s: f64::INFINITY,
-        },
-    };
+    let integrator = IntegratorChoice::dopri5(AdaptiveParameters {
+        rtol: 1e-10,
+        atol: 1e-10,
+        max_step_s: 1e-3,
+        min_step_s: 1e-14,
+        ..AdaptiveParameters::default()
+    });
     let mut rec = Coordinate {
         index: e.coordinate,
         values: Vec::new(),

@@ -6,7 +6,7 @@
 //! (paper-like RMS values) and the class-G level (the level that matches the paper's 0.064 m²
 //! over the ISO band), three seeds each, and on the shipped calibrated case A.
 
-use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Prepared, RunParameters};
@@ -29,16 +29,12 @@ fn rms_bounce(gd_n0_m3: f64, seed: u64) -> (f64, f64) {
         speed_m_s: speed,
         duration_s: 40.0,
         output_rate_hz: 500.0,
-        integrator: IntegratorChoice::Adaptive {
-            method: AdaptiveMethod::Dopri5,
-            parameters: AdaptiveParameters {
-                rtol: 1e-6,
-                atol: 1e-6,
-                max_step_s: 0.002,
-                min_step_s: 1e-12,
-                event_step_s: f64::INFINITY,
-            },
-        },
+        integrator: IntegratorChoice::dopri5(AdaptiveParameters {
+            rtol: 1e-6,
+            atol: 1e-6,
+            max_step_s: 0.002,
+            ..AdaptiveParameters::default()
+        }),
     };
     let r = compare(
         &v,

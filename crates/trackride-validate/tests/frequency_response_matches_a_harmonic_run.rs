@@ -6,7 +6,7 @@
 //! the displacement transmissibility tends to 1.
 
 use std::f64::consts::PI;
-use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Observer, Prepared, RunParameters, Sample};
@@ -45,16 +45,13 @@ fn linear_gain_predicts_the_harmonic_response() {
         speed_m_s: speed,
         duration_s: 20.0,
         output_rate_hz: 200.0,
-        integrator: IntegratorChoice::Adaptive {
-            method: AdaptiveMethod::Dopri5,
-            parameters: AdaptiveParameters {
-                rtol: 1e-9,
-                atol: 1e-10,
-                max_step_s: 1e-3,
-                min_step_s: 1e-14,
-                event_step_s: f64::INFINITY,
-            },
-        },
+        integrator: IntegratorChoice::dopri5(AdaptiveParameters {
+            rtol: 1e-9,
+            atol: 1e-10,
+            max_step_s: 1e-3,
+            min_step_s: 1e-14,
+            ..AdaptiveParameters::default()
+        }),
     };
     let mut rec = Driver(Vec::new());
     p.run(&profile, &params, &mut rec).unwrap();

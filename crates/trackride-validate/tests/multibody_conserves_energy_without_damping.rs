@@ -7,7 +7,7 @@
 //! all show up as drift far above that.
 
 use trackride_core::eom::{DOF, STATE};
-use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::scenario::IntegratorChoice;
 use trackride_core::vehicle::{STATIONS, VehicleSpec};
 use trackride_core::{Observer, Sample};
@@ -53,16 +53,13 @@ fn energy_is_conserved_to_1e_6_over_10_s_of_free_motion() {
     y0[DOF + 1] = -0.005;
     y0[DOF + 2] = 0.008;
     let e_static = mb.energy(&[0.0; STATE], &[0.0; STATIONS]).total_j();
-    let integrator = IntegratorChoice::Adaptive {
-        method: AdaptiveMethod::Dopri5,
-        parameters: AdaptiveParameters {
-            rtol: 1e-11,
-            atol: 1e-12,
-            max_step_s: 1e-3,
-            min_step_s: 1e-14,
-            event_step_s: f64::INFINITY,
-        },
-    };
+    let integrator = IntegratorChoice::dopri5(AdaptiveParameters {
+        rtol: 1e-11,
+        atol: 1e-12,
+        max_step_s: 1e-3,
+        min_step_s: 1e-14,
+        ..AdaptiveParameters::default()
+    });
     let mut trace = EnergyTrace {
         model: &mb,
         total_j: Vec::new(),
@@ -117,16 +114,13 @@ fn the_damper_only_dissipates() {
     let mut y0 = [0.0; STATE];
     y0[0] = 0.03;
     y0[2] = 0.01;
-    let integrator = IntegratorChoice::Adaptive {
-        method: AdaptiveMethod::Dopri5,
-        parameters: AdaptiveParameters {
-            rtol: 1e-10,
-            atol: 1e-12,
-            max_step_s: 1e-3,
-            min_step_s: 1e-14,
-            event_step_s: f64::INFINITY,
-        },
-    };
+    let integrator = IntegratorChoice::dopri5(AdaptiveParameters {
+        rtol: 1e-10,
+        atol: 1e-12,
+        max_step_s: 1e-3,
+        min_step_s: 1e-14,
+        ..AdaptiveParameters::default()
+    });
     let mut trace = EnergyTrace {
         model: &mb,
         total_j: Vec::new(),

@@ -145,6 +145,7 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
 /// are the pair's consts, so the test folds away at compile time).
 macro_rules! weighted {
     ($j:expr, [$c1:expr $(, $c:expr)* $(,)?], [$k1:expr $(, $k:expr)* $(,)?]) => {{
+        #[allow(unused_mut)] // a single term
         let mut s = $c1 * $k1[$j];
         $(
             if $c != 0.0 {
@@ -199,15 +200,11 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
         // A stage the system cannot evaluate (e.g. a stage state past a gas spring's
         // exhaustion, which the exact trajectory never reaches) rejects the step.
         macro_rules! stage {
+            // (0.0 + the sum: the same bits as summing from 0.0, which the stages have always
+            // done; the two differ at most in the sign of a zero before the first non-zero term)
             ($out:expr, $c:expr, [$($a:expr),+], [$($kk:expr),+]) => {
                 for j in 0..N {
-                    let mut s = 0.0;
-                    $(
-                        if $a != 0.0 {
-                            s += $a * $kk[j];
-                        }
-                    )+
-                    tmp[j] = y[j] + h * s;
+                    tmp[j] = y[j] + h * (0.0 + weighted!(j, [$($a),+], [$($kk),+]));
                 }
                 self.stats.rhs_evaluations += 1;
                 if let Err(e) = sys.rhs(t + $c * h, &tmp, &mut self.k[$out]) {

@@ -1,6 +1,6 @@
 //! Time integrators for `ẏ = f(t, y)` on fixed-size stack arrays: classic fixed-step RK4
-//! and one adaptive 5(4) engine with two pairs, Tsitouras' (`Tsit5`, the scenario default)
-//! and Dormand–Prince's (`Dopri5`). Through `Integrator::advance` all land exactly on
+//! and one adaptive 5(4) engine with two pairs, Dormand–Prince's (`Dopri5`, the scenario
+//! default) and Tsitouras' (`Tsit5`). Through `Integrator::advance` all land exactly on
 //! requested times and hand back f(t, y) there; the adaptive ones can also step freely and be
 //! read between steps by their continuous extension (`Adaptive::step`, `Adaptive::interpolate`).
 
