@@ -1,25 +1,46 @@
-//! Equations of motion of the 17-DOF model (MODEL.md §2-4, paper eqs. 1-17), written about
-//! the static equilibrium. `A(q) q̈ = f(t, q, q̇)` has an arrow structure (dense hull rows and
-//! columns, diagonal arm block): the arm block is eliminated and a 3×3 Schur complement is
-//! solved, O(17) per evaluation with no allocation.
+//! Equations of motion of the 3 + 2n DOF model (MODEL.md §2-4, §9, §11; paper eqs. 1-17),
+//! written about the static equilibrium. `A(q) q̈ = f(t, q, q̇)` has an arrow structure (dense
+//! hull rows and columns, diagonal arm block): the arm block is eliminated and a 3×3 Schur
+//! complement is solved, O(n) per evaluation with no allocation.
 //!
-//! Generalised coordinates q = [X, θ, ϕ, ψ_1..ψ_14] (left 1..7, right 1..7): bounce up (m),
+//! Generalised coordinates q = [X, θ, ϕ, ψ_1..ψ_2n] (left 1..n, right 1..n): bounce up (m),
 //! pitch nose-down (rad), roll left-up (rad), arm rotations bump-positive (rad).
+//!
+//! This is the fast evaluation: the force laws of `suspension` held as per-station coefficient
+//! tables (a hydro-gas unit, a torsion bar, a piston or rotary damper: the terms of the other
+//! kinds are zero), evaluated in short vectorised passes over the stations. `naive` evaluates
+//! the same equations through the law objects themselves; the tests hold the two together.
 
 mod fast_math;
 #[doc(hidden)]
 pub mod naive;
+pub(crate) mod sizes;
 
 use std::mem::MaybeUninit;
 
-use crate::hydrogas::{GasState, Kinematics};
 use crate::statics::StaticSolution;
-use crate::vehicle::{STATIONS, Vehicle};
+use crate::suspension::{Damper, Kinematics, Piston, RideSpring, Spring, SpringLaw, Stops};
+use crate::vehicle::{Layout, Vehicle};
+use sizes::{MAX_LANES, for_station_count};
 
-/// Degrees of freedom.
-pub const DOF: usize = 3 + STATIONS;
-/// First-order state length: [q, q̇].
-pub const STATE: usize = 2 * DOF;
+/// What drives the model at one instant besides its state.
+#[derive(Clone, Copy, Debug)]
+pub struct Excitation<'a> {
+    /// Terrain height under each wheel, m, relative to the start level (MODEL.md §6).
+    pub road_m: &'a [f64],
+    /// a_x: the vehicle's forward acceleration, m/s² (MODEL.md §11; 0 at constant speed).
+    pub longitudinal_acc_m_s2: f64,
+}
+
+impl<'a> Excitation<'a> {
+    /// At constant speed over `road_m`.
+    pub fn road(road_m: &'a [f64]) -> Self {
+        Excitation {
+            road_m,
+            longitudinal_acc_m_s2: 0.0,
+        }
+    }
+}
 
 /// Station constants precomputed from the vehicle and its static solution.
 #[derive(Clone, Debug)]
@@ -41,24 +62,38 @@ struct StationConstants {
     static_load_n: f64,
     /// (N_k - m g), N: the static moment is T_st(γ) = (N - m g) L sin γ (MODEL.md §3).
     static_net_load_n: f64,
-    kinematics: Kinematics,
-    lever_m: f64,
-    area_m2: f64,
-    gas_volume_m3: f64,
-    cos_alpha: f64,
+    /// The piston line (of the hydro-gas unit or the piston damper), if the station has one.
+    piston: Option<Piston>,
     alpha: f64,
     bump: f64,
     stop_n_m_per_rad: f64,
-    damping_n_s_per_m: f64,
-    p_atm_pa: f64,
-    n_ride: f64,
-    gas: GasState,
+    /// Hydro-gas unit: A, V_c, P_atm, n_ride and the static gas state p_st, V_st.
+    gas: Option<GasConstants>,
+    /// Torsion bar: k_tb and γ_free.
+    bar: Option<(f64, f64)>,
+    /// Piston damper: c along the piston, bump and rebound, N s/m.
+    piston_damping: (f64, f64),
+    /// Rotary damper: c_rot, bump and rebound, N m s/rad.
+    rotary_damping: (f64, f64),
 }
 
-/// Lanes of the vector builds' station passes: the 14 stations and 2 dummies, so that every
-/// pass runs in whole 4- or 8-wide vectors (no masked tail). A dummy lane is a copy of the
-/// last station held at its static angle: finite, in range, never read back.
-const LANES: usize = 16;
+/// A station's force laws as objects (the generic evaluation, `naive`).
+#[derive(Clone, Debug)]
+struct StationLaws {
+    spring: RideSpring,
+    damper: Damper,
+    stops: Stops,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct GasConstants {
+    area_m2: f64,
+    volume_m3: f64,
+    p_atm_pa: f64,
+    n_ride: f64,
+    pressure_pa: f64,
+    static_volume_m3: f64,
+}
 
 /// The results of one pass over `L` lanes, `N` arrays (one per quantity) filled lane by
 /// lane: nothing is zero-filled first (that memset would cost a tenth of an evaluation).
@@ -104,44 +139,70 @@ macro_rules! per_lane {
     }};
 }
 
-/// The station constants as one array per quantity (padded to `LANES`), with the products the
-/// loop needs precomputed (MODEL.md §2-3), so the per-evaluation loop reads them in order.
+/// The station constants as one array per quantity (padded to `MAX_LANES` with copies of the
+/// last station), with the products the loop needs precomputed (MODEL.md §2-3, §9), so the
+/// per-evaluation loop reads them in order. Each station's unit and damper appear as
+/// coefficients: those of the kinds it does not have are zero (a torsion bar's gas has no
+/// area; a hydro-gas unit's bar has no rate), so every lane runs the same arithmetic.
 #[derive(Clone, Debug)]
 struct StationTable {
-    rho: [f64; LANES],
-    arm_m: [f64; LANES],
+    rho: [f64; MAX_LANES],
+    arm_m: [f64; MAX_LANES],
     /// m L², kg m².
-    mass_arm2: [f64; LANES],
-    ahead_m: [f64; LANES],
-    lateral_m: [f64; LANES],
-    below_m: [f64; LANES],
-    mass_kg: [f64; LANES],
-    pad_n_per_m: [f64; LANES],
-    arm_cos_rho_m: [f64; LANES],
-    static_load_n: [f64; LANES],
-    static_net_load_n: [f64; LANES],
+    mass_arm2: [f64; MAX_LANES],
+    ahead_m: [f64; MAX_LANES],
+    lateral_m: [f64; MAX_LANES],
+    below_m: [f64; MAX_LANES],
+    mass_kg: [f64; MAX_LANES],
+    pad_n_per_m: [f64; MAX_LANES],
+    arm_cos_rho_m: [f64; MAX_LANES],
+    static_load_n: [f64; MAX_LANES],
+    static_net_load_n: [f64; MAX_LANES],
     /// L0 for lever kinematics (stroke L0 (cos α - cos γ)), else 0.
-    lever_cos_m: [f64; LANES],
+    lever_cos_m: [f64; MAX_LANES],
     /// L0 for constant-arm kinematics (stroke L0 (γ - α)), else 0.
-    lever_lin_m: [f64; LANES],
-    cos_alpha: [f64; LANES],
-    alpha: [f64; LANES],
-    bump: [f64; LANES],
-    area_m2: [f64; LANES],
-    gas_volume_m3: [f64; LANES],
-    stop_n_m_per_rad: [f64; LANES],
-    damping_n_s_per_m: [f64; LANES],
-    p_atm_pa: [f64; LANES],
-    n_ride: [f64; LANES],
+    lever_lin_m: [f64; MAX_LANES],
+    cos_alpha: [f64; MAX_LANES],
+    alpha: [f64; MAX_LANES],
+    bump: [f64; MAX_LANES],
+    area_m2: [f64; MAX_LANES],
+    gas_volume_m3: [f64; MAX_LANES],
+    stop_n_m_per_rad: [f64; MAX_LANES],
+    p_atm_pa: [f64; MAX_LANES],
+    n_ride: [f64; MAX_LANES],
     /// Static gas state p_st, V_st about which the ride law is polytropic.
-    gas_pressure_pa: [f64; LANES],
-    gas_static_volume_m3: [f64; LANES],
+    gas_pressure_pa: [f64; MAX_LANES],
+    gas_static_volume_m3: [f64; MAX_LANES],
+    /// k_tb, N m/rad, and γ_free, rad (0 where the unit is not a torsion bar).
+    bar_rate: [f64; MAX_LANES],
+    bar_free: [f64; MAX_LANES],
+    /// Piston damper c, N s/m, bump and rebound (0 where there is none).
+    piston_bump: [f64; MAX_LANES],
+    piston_rebound: [f64; MAX_LANES],
+    /// Rotary damper c_rot, N m s/rad, bump and rebound (0 where there is none).
+    rotary_bump: [f64; MAX_LANES],
+    rotary_rebound: [f64; MAX_LANES],
 }
 
 impl StationTable {
     fn new(st: &[StationConstants]) -> StationTable {
-        let f = |g: &dyn Fn(&StationConstants) -> f64| -> [f64; LANES] {
-            std::array::from_fn(|k| g(&st[k.min(STATIONS - 1)]))
+        let f = |g: &dyn Fn(&StationConstants) -> f64| -> [f64; MAX_LANES] {
+            std::array::from_fn(|k| g(&st[k.min(st.len() - 1)]))
+        };
+        let lever = |c: &StationConstants, kin: Kinematics| match c.piston {
+            Some(p) if p.kinematics == kin => p.lever_arm_m,
+            _ => 0.0,
+        };
+        // a station without gas: no area, unit volumes and pressures (ratio 1, p = p_atm)
+        let gas = |c: &StationConstants| {
+            c.gas.unwrap_or(GasConstants {
+                area_m2: 0.0,
+                volume_m3: 1.0,
+                p_atm_pa: 0.0,
+                n_ride: 1.0,
+                pressure_pa: 0.0,
+                static_volume_m3: 1.0,
+            })
         };
         StationTable {
             rho: f(&|c| c.rho),
@@ -155,39 +216,32 @@ impl StationTable {
             arm_cos_rho_m: f(&|c| c.arm_cos_rho_m),
             static_load_n: f(&|c| c.static_load_n),
             static_net_load_n: f(&|c| c.static_net_load_n),
-            lever_cos_m: f(&|c| {
-                if c.kinematics == Kinematics::Lever {
-                    c.lever_m
-                } else {
-                    0.0
-                }
-            }),
-            lever_lin_m: f(&|c| {
-                if c.kinematics == Kinematics::ConstantArm {
-                    c.lever_m
-                } else {
-                    0.0
-                }
-            }),
-            cos_alpha: f(&|c| c.cos_alpha),
+            lever_cos_m: f(&|c| lever(c, Kinematics::Lever)),
+            lever_lin_m: f(&|c| lever(c, Kinematics::ConstantArm)),
+            cos_alpha: f(&|c| c.alpha.cos()),
             alpha: f(&|c| c.alpha),
             bump: f(&|c| c.bump),
-            area_m2: f(&|c| c.area_m2),
-            gas_volume_m3: f(&|c| c.gas_volume_m3),
+            area_m2: f(&|c| gas(c).area_m2),
+            gas_volume_m3: f(&|c| gas(c).volume_m3),
             stop_n_m_per_rad: f(&|c| c.stop_n_m_per_rad),
-            damping_n_s_per_m: f(&|c| c.damping_n_s_per_m),
-            p_atm_pa: f(&|c| c.p_atm_pa),
-            n_ride: f(&|c| c.n_ride),
-            gas_pressure_pa: f(&|c| c.gas.pressure_pa),
-            gas_static_volume_m3: f(&|c| c.gas.volume_m3),
+            p_atm_pa: f(&|c| gas(c).p_atm_pa),
+            n_ride: f(&|c| gas(c).n_ride),
+            gas_pressure_pa: f(&|c| gas(c).pressure_pa),
+            gas_static_volume_m3: f(&|c| gas(c).static_volume_m3),
+            bar_rate: f(&|c| c.bar.map_or(0.0, |b| b.0)),
+            bar_free: f(&|c| c.bar.map_or(0.0, |b| b.1)),
+            piston_bump: f(&|c| c.piston_damping.0),
+            piston_rebound: f(&|c| c.piston_damping.1),
+            rotary_bump: f(&|c| c.rotary_damping.0),
+            rotary_rebound: f(&|c| c.rotary_damping.1),
         }
     }
 }
 
 /// What one evaluation found at a station (for outputs and contact statistics).
 ///
-/// `repr(C)` (32 bytes: three f64, then the three bools and padding) so that the evaluation
-/// writes each record as four 64-bit words.
+/// `repr(C)` (48 bytes: five f64, then the three bools and padding) so that the evaluation
+/// writes each record as six 64-bit words.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C)]
 pub struct StationState {
@@ -195,8 +249,12 @@ pub struct StationState {
     pub arm_angle_rad: f64,
     /// Ground contact force N - F, N (≥ 0 with lift-off).
     pub contact_force_n: f64,
-    /// Gas pressure above atmospheric, Pa.
+    /// Gas pressure above atmospheric, Pa (0 for a unit without gas).
     pub gas_gauge_pressure_pa: f64,
+    /// The spring unit's torque about the pivot, resisting bump, N m (gas or bar).
+    pub spring_torque_n_m: f64,
+    /// Power the damper dissipates, W (≥ 0).
+    pub damper_power_w: f64,
     pub on_rebound_stop: bool,
     pub on_bump_stop: bool,
     pub lifted_off: bool,
@@ -204,16 +262,18 @@ pub struct StationState {
 
 const _: () = {
     use std::mem::{offset_of, size_of};
-    assert!(size_of::<StationState>() == 32);
+    assert!(size_of::<StationState>() == 48);
     assert!(offset_of!(StationState, contact_force_n) == 8);
     assert!(offset_of!(StationState, gas_gauge_pressure_pa) == 16);
-    assert!(offset_of!(StationState, on_rebound_stop) == 24);
-    assert!(offset_of!(StationState, on_bump_stop) == 25);
-    assert!(offset_of!(StationState, lifted_off) == 26);
+    assert!(offset_of!(StationState, spring_torque_n_m) == 24);
+    assert!(offset_of!(StationState, damper_power_w) == 32);
+    assert!(offset_of!(StationState, on_rebound_stop) == 40);
+    assert!(offset_of!(StationState, on_bump_stop) == 41);
+    assert!(offset_of!(StationState, lifted_off) == 42);
 };
 
 impl StationState {
-    /// The fourth 64-bit word of a record: the three bools as bytes 24-26, zero padding.
+    /// The last 64-bit word of a record: the three bools as its first bytes, zero padding.
     #[inline(always)]
     fn flags_word(on_rebound_stop: bool, on_bump_stop: bool, lifted_off: bool) -> u64 {
         u64::from_ne_bytes([
@@ -239,13 +299,19 @@ pub struct GasExhausted {
 /// The paper's model of one vehicle about its static equilibrium.
 #[derive(Clone, Debug)]
 pub struct Model {
+    layout: Layout,
     stations: Vec<StationConstants>,
+    laws: Vec<StationLaws>,
     table: StationTable,
     /// The build of the evaluation this CPU runs (all give the same bits).
     simd: Simd,
+    /// Whether any station has a hydro-gas unit (else the gas passes are skipped).
+    any_gas: bool,
     hull_mass_kg: f64,
     pitch_inertia: f64,
     roll_inertia: f64,
+    /// M_tot h_cg, kg m: the pitch moment per unit forward acceleration (MODEL.md §11).
+    pitch_load_kg_m: f64,
     lift_off: bool,
     driver_x_m: f64,
     driver_y_m: f64,
@@ -259,7 +325,36 @@ impl Model {
             .iter()
             .zip(st.stations.iter())
             .map(|(s, ss)| {
-                let u = &s.unit;
+                let rho = ss.arm_angle_rad;
+                let gas = match &s.spring {
+                    Spring::HydroGas(u) => {
+                        let state = u.static_state(rho);
+                        Some(GasConstants {
+                            area_m2: u.piston_area_m2,
+                            volume_m3: u.gas_volume_m3,
+                            p_atm_pa: u.atmospheric_pressure_pa,
+                            n_ride: u.n_ride,
+                            pressure_pa: state.pressure_pa,
+                            static_volume_m3: state.volume_m3,
+                        })
+                    }
+                    Spring::TorsionBar(_) => None,
+                };
+                let bar = match &s.spring {
+                    Spring::TorsionBar(b) => Some((b.rate_n_m_per_rad, b.free_angle_rad)),
+                    Spring::HydroGas(_) => None,
+                };
+                let (piston_damping, rotary_damping, damper_piston) = match &s.damper {
+                    Damper::Piston(d) => {
+                        let c = d.coefficient_n_s_per_m;
+                        ((c.bump, c.rebound), (0.0, 0.0), Some(d.piston))
+                    }
+                    Damper::Rotary(d) => {
+                        let c = d.coefficient_n_m_s_per_rad;
+                        ((0.0, 0.0), (c.bump, c.rebound), None)
+                    }
+                };
+                let piston = s.spring.as_hydro_gas().map(|u| u.piston).or(damper_piston);
                 StationConstants {
                     ahead_m: s.pivot_ahead_of_cg_m(&v.hull),
                     lateral_m: s.lateral_offset_m,
@@ -267,45 +362,59 @@ impl Model {
                     mass_kg: s.unsprung_mass_kg,
                     pad_n_per_m: s.pad_stiffness_n_per_m,
                     arm_m: s.arm_length_m,
-                    arm_cos_rho_m: s.arm_length_m * ss.arm_angle_rad.cos(),
-                    rho: ss.arm_angle_rad,
+                    arm_cos_rho_m: s.arm_length_m * rho.cos(),
+                    rho,
                     static_load_n: ss.wheel_load_n,
                     static_net_load_n: ss.wheel_load_n - s.unsprung_mass_kg * g,
-                    kinematics: u.kinematics,
-                    lever_m: u.lever_arm_m,
-                    area_m2: u.piston_area_m2,
-                    gas_volume_m3: u.gas_volume_m3,
-                    cos_alpha: u.rebound_angle_rad.cos(),
-                    alpha: u.rebound_angle_rad,
-                    bump: u.bump_angle_rad,
-                    stop_n_m_per_rad: u.stop_stiffness_n_m_per_rad,
-                    damping_n_s_per_m: u.damping_n_s_per_m,
-                    p_atm_pa: u.atmospheric_pressure_pa,
-                    n_ride: u.n_ride,
-                    gas: ss.gas,
+                    piston,
+                    alpha: s.stops.rebound_angle_rad,
+                    bump: s.stops.bump_angle_rad,
+                    stop_n_m_per_rad: s.stops.stiffness_n_m_per_rad,
+                    gas,
+                    bar,
+                    piston_damping,
+                    rotary_damping,
                 }
             })
             .collect();
+        let laws = v
+            .stations
+            .iter()
+            .zip(st.stations.iter())
+            .map(|(s, ss)| StationLaws {
+                spring: s.spring.ride(ss.arm_angle_rad),
+                damper: s.damper,
+                stops: s.stops,
+            })
+            .collect();
         Model {
+            layout: v.layout,
+            laws,
             table: StationTable::new(&stations),
             simd: Simd::detect(),
+            any_gas: stations.iter().any(|c| c.gas.is_some()),
             stations,
             hull_mass_kg: v.hull.mass_kg,
             pitch_inertia: v.hull.pitch_inertia_kg_m2,
             roll_inertia: v.hull.roll_inertia_kg_m2,
+            pitch_load_kg_m: v.total_mass_kg() * v.hull.h_cg_m,
             lift_off: v.lift_off,
             driver_x_m: v.driver_x_m,
             driver_y_m: v.driver_y_m,
         }
     }
 
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+
     /// Static arm angles ρ_k, rad.
-    pub fn static_arm_angles(&self) -> [f64; STATIONS] {
-        std::array::from_fn(|k| self.stations[k].rho)
+    pub fn static_arm_angles(&self) -> Vec<f64> {
+        self.stations.iter().map(|c| c.rho).collect()
     }
 
     /// Driver's vertical acceleration a_d = Ẍ - x_d θ̈ + y_d ϕ̈ (MODEL.md §7), m/s².
-    pub fn driver_acceleration(&self, qdd: &[f64; DOF]) -> f64 {
+    pub fn driver_acceleration(&self, qdd: &[f64]) -> f64 {
         qdd[0] - self.driver_x_m * qdd[1] + self.driver_y_m * qdd[2]
     }
 
@@ -314,24 +423,36 @@ impl Model {
         q[0] - self.driver_x_m * q[1] + self.driver_y_m * q[2]
     }
 
-    /// Generalised accelerations q̈ for state y = [q, q̇] and the terrain height under each
-    /// wheel (m, relative to the start level). Writes each station's state into `out`; on
-    /// error `qdd` and `out` are left as they were.
+    /// Generalised accelerations q̈ (3 + 2n) for state y = [q, q̇] (2 (3 + 2n)) and the
+    /// excitation (the terrain under each of the 2n wheels). Writes each station's state into
+    /// `out`; on error `qdd` and `out` are left as they were.
     pub fn accelerations(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64],
+        input: &Excitation,
+        qdd: &mut [f64],
+        out: &mut [StationState],
     ) -> Result<(), GasExhausted> {
-        #[cfg(target_arch = "x86_64")]
-        match self.simd {
-            // SAFETY: `simd` names a build only when the CPU reports its features (`Simd::detect`).
-            Simd::Avx512 => return unsafe { self.accelerations_avx512(y, road_m, qdd, out) },
-            Simd::Avx2 => return unsafe { self.accelerations_avx2(y, road_m, qdd, out) },
-            Simd::Portable => {}
-        }
-        self.accelerations_portable(y, road_m, qdd, out)
+        let a_x = input.longitudinal_acc_m_s2;
+        for_station_count!(self.stations.len(), |N, L, D, S| {
+            let y: &[f64; S] = y.try_into().expect("the state holds 2 (3 + 2n) values");
+            let road: &[f64; N] = input.road_m.try_into().expect("one road height a wheel");
+            let qdd: &mut [f64; D] = qdd.try_into().expect("q̈ holds 3 + 2n values");
+            let out: &mut [StationState; N] = out.try_into().expect("one record a station");
+            #[cfg(target_arch = "x86_64")]
+            match self.simd {
+                // SAFETY: `simd` names a build only when the CPU reports its features
+                // (`Simd::detect`).
+                Simd::Avx512 => {
+                    return unsafe { self.accelerations_avx512::<L, N, D, S>(y, road, a_x, qdd, out) };
+                }
+                Simd::Avx2 => {
+                    return unsafe { self.accelerations_avx2::<L, N, D, S>(y, road, a_x, qdd, out) };
+                }
+                Simd::Portable => {}
+            }
+            self.accelerations_portable::<N, D, S>(y, road, a_x, qdd, out)
+        })
     }
 
     /// The same code compiled for 4-wide vectors with the FMA instructions. The results are
@@ -340,64 +461,73 @@ impl Model {
     /// depend on the CPU.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn accelerations_avx2(
+    unsafe fn accelerations_avx2<const L: usize, const N: usize, const D: usize, const S: usize>(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64; S],
+        road_m: &[f64; N],
+        a_x: f64,
+        qdd: &mut [f64; D],
+        out: &mut [StationState; N],
     ) -> Result<(), GasExhausted> {
-        self.evaluate::<LANES>(y, road_m, qdd, out)
+        self.evaluate::<L, N, D, S>(y, road_m, a_x, qdd, out)
     }
 
     /// The same code compiled for 8-wide vectors; bit-identical to the other builds (the
     /// compiler fuses only the multiply-adds written as `mul_add`, never on its own).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
-    unsafe fn accelerations_avx512(
+    unsafe fn accelerations_avx512<
+        const L: usize,
+        const N: usize,
+        const D: usize,
+        const S: usize,
+    >(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64; S],
+        road_m: &[f64; N],
+        a_x: f64,
+        qdd: &mut [f64; D],
+        out: &mut [StationState; N],
     ) -> Result<(), GasExhausted> {
-        self.evaluate::<LANES>(y, road_m, qdd, out)
+        self.evaluate::<L, N, D, S>(y, road_m, a_x, qdd, out)
     }
 
     /// The build without vector extensions beyond the baseline (SSE2 on x86-64, NEON on
-    /// AArch64): the 14 stations only, since without masked loads the dummy lanes would
+    /// AArch64): the stations only, since without masked loads the dummy lanes would
     /// make the first pass scalar. Its `mul_add`s are AArch64's fused instruction, or on
     /// x86-64 libm's correctly rounded `fma` (hardware where the CPU has it, slow software on
     /// the rare CPUs without FMA, which also lack AVX2): the same bits either way.
-    fn accelerations_portable(
+    fn accelerations_portable<const N: usize, const D: usize, const S: usize>(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64; S],
+        road_m: &[f64; N],
+        a_x: f64,
+        qdd: &mut [f64; D],
+        out: &mut [StationState; N],
     ) -> Result<(), GasExhausted> {
-        self.evaluate::<STATIONS>(y, road_m, qdd, out)
+        self.evaluate::<N, N, D, S>(y, road_m, a_x, qdd, out)
     }
 
-    /// The evaluation over `L` lanes (`LANES`, or `STATIONS`: no dummies) as a sequence of
-    /// short passes, each a loop that the compiler turns into straight-line vector code with
-    /// the lanes' vectors interleaved (in one long fused loop the two or four vectors of
-    /// lanes run one after the other: measured 1.3× slower), then the sums and the 3×3
-    /// solve. Whenever an argument is outside a kernel's range or a gas volume is exhausted
-    /// (one test for all three), the evaluation is redone by `accelerations_exact_fallbacks`.
+    /// The evaluation over `L` lanes (N stations and L - N dummies) as a sequence of short
+    /// passes, each a loop that the compiler turns into straight-line vector code with the
+    /// lanes' vectors interleaved (in one long fused loop the two or four vectors of lanes run
+    /// one after the other: measured 1.3× slower), then the sums and the 3×3 solve. Whenever
+    /// an argument is outside a kernel's range or a gas volume is exhausted (one test for all
+    /// three), the evaluation is redone by `accelerations_exact_fallbacks`.
     #[inline(always)]
-    fn evaluate<const L: usize>(
+    fn evaluate<const L: usize, const N: usize, const D: usize, const S: usize>(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64; S],
+        road_m: &[f64; N],
+        a_x: f64,
+        qdd: &mut [f64; D],
+        out: &mut [StationState; N],
     ) -> Result<(), GasExhausted> {
         let c = &self.table;
         let mut unusual = false;
         // [γ, reduced angle, quadrant (bits), ψ̇, road]
         let angles = per_lane!(L, |k| {
-            let (psi, psid, road) = lane_inputs(y, road_m, k);
+            let (psi, psid, road) = lane_inputs::<N, D, S>(y, road_m, k);
             let gamma = c.rho[k] + psi;
             unusual |= !fast_math::sin_cos_in_range(gamma);
             let (r, quadrant) = fast_math::sin_cos_reduce(gamma);
@@ -407,34 +537,42 @@ impl Model {
             let (s, co) = fast_math::sin_cos_reduced(angles[1][k], angles[2][k].to_bits());
             [s, co]
         });
-        let [arm_r, ratio] = per_lane!(L, |k| {
-            let (arm_r, ratio, exhausted) = c.gas_unit(k, angles[0][k], sin_g[k], cos_g[k]);
-            unusual |= exhausted | !fast_math::powf_in_range(ratio, c.n_ride[k]);
-            [arm_r, ratio]
-        });
-        // p = p_st powf_kernel(ratio, n), in two passes
-        let [exponent] = per_lane!(L, |k| [c.n_ride[k] * fast_math::ln_normal(ratio[k])]);
-        let [p] = per_lane!(L, |k| [
-            c.gas_pressure_pa[k] * fast_math::exp_moderate(exponent[k])
-        ]);
+        let p = if self.any_gas {
+            let [arm_r, ratio] = per_lane!(L, |k| {
+                let (arm_r, ratio, exhausted) =
+                    c.gas_unit(k, angles[0][k], sin_g[k], cos_g[k]);
+                unusual |= exhausted | !fast_math::powf_in_range(ratio, c.n_ride[k]);
+                [arm_r, ratio]
+            });
+            // p = p_st powf_kernel(ratio, n), in two passes
+            let [exponent] = per_lane!(L, |k| [c.n_ride[k] * fast_math::ln_normal(ratio[k])]);
+            let [p] = per_lane!(L, |k| [
+                c.gas_pressure_pa[k] * fast_math::exp_moderate(exponent[k])
+            ]);
+            (arm_r, p)
+        } else {
+            // no gas anywhere: only a piston damper's moment arm
+            let [arm_r] = per_lane!(L, |k| [c.gas_unit(k, angles[0][k], sin_g[k], cos_g[k]).0]);
+            (arm_r, [0.0; L])
+        };
         let lanes = Lanes {
             gamma: &angles[0],
             sin_g: &sin_g,
             cos_g: &cos_g,
-            arm_r: &arm_r,
-            p: &p,
+            arm_r: &p.0,
+            p: &p.1,
             psid: &angles[3],
             road: &angles[4],
         };
-        let hull = HullState::new(y);
+        let hull = HullState::new::<D, S>(y);
         let rows = per_lane!(L, |k| self.station_rows(&lanes, hull, k));
         let schur = per_lane!(L, |k| self.schur_terms(&rows, k));
         // (the test comes after the station passes: earlier, it keeps them from overlapping
         // the elementary functions' long latencies)
         if unusual {
-            return self.accelerations_exact_fallbacks(y, road_m, qdd, out);
+            return self.accelerations_exact_fallbacks::<N, D, S>(y, road_m, a_x, qdd, out);
         }
-        self.finish(&lanes, &rows, &schur, qdd, out);
+        self.finish::<L, N, D>(&lanes, &rows, &schur, a_x, qdd, out);
         Ok(())
     }
 
@@ -443,20 +581,21 @@ impl Model {
     /// angle is out of range, `powf` per station. Rare (non-finite or absurd states).
     #[cold]
     #[inline(never)]
-    fn accelerations_exact_fallbacks(
+    fn accelerations_exact_fallbacks<const N: usize, const D: usize, const S: usize>(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64; S],
+        road_m: &[f64; N],
+        a_x: f64,
+        qdd: &mut [f64; D],
+        out: &mut [StationState; N],
     ) -> Result<(), GasExhausted> {
         let c = &self.table;
-        let [gamma, psid, road] = per_lane!(STATIONS, |k| {
-            let (psi, psid, road) = lane_inputs(y, road_m, k);
+        let [gamma, psid, road] = per_lane!(N, |k| {
+            let (psi, psid, road) = lane_inputs::<N, D, S>(y, road_m, k);
             [c.rho[k] + psi, psid, road]
         });
         let kernel = gamma.iter().all(|&g| fast_math::sin_cos_in_range(g));
-        let [sin_g, cos_g] = per_lane!(STATIONS, |k| {
+        let [sin_g, cos_g] = per_lane!(N, |k| {
             let (s, co) = if kernel {
                 fast_math::sin_cos_kernel(gamma[k])
             } else {
@@ -464,7 +603,7 @@ impl Model {
             };
             [s, co]
         });
-        let [arm_r, ratio, exhausted] = per_lane!(STATIONS, |k| {
+        let [arm_r, ratio, exhausted] = per_lane!(N, |k| {
             let (arm_r, ratio, exhausted) = c.gas_unit(k, gamma[k], sin_g[k], cos_g[k]);
             [arm_r, ratio, f64::from(u8::from(exhausted))]
         });
@@ -474,9 +613,11 @@ impl Model {
                 arm_angle_rad: gamma[k],
             });
         }
-        let [p] = per_lane!(STATIONS, |k| {
+        let [p] = per_lane!(N, |k| {
             let (ratio, n) = (ratio[k], c.n_ride[k]);
-            if fast_math::powf_in_range(ratio, n) {
+            if !self.any_gas {
+                [0.0]
+            } else if fast_math::powf_in_range(ratio, n) {
                 [c.gas_pressure_pa[k] * fast_math::powf_kernel(ratio, n)]
             } else {
                 [c.gas_pressure_pa[k] * ratio.powf(n)]
@@ -491,10 +632,10 @@ impl Model {
             psid: &psid,
             road: &road,
         };
-        let hull = HullState::new(y);
-        let rows = per_lane!(STATIONS, |k| self.station_rows(&lanes, hull, k));
-        let schur = per_lane!(STATIONS, |k| self.schur_terms(&rows, k));
-        self.finish(&lanes, &rows, &schur, qdd, out);
+        let hull = HullState::new::<D, S>(y);
+        let rows = per_lane!(N, |k| self.station_rows(&lanes, hull, k));
+        let schur = per_lane!(N, |k| self.schur_terms(&rows, k));
+        self.finish::<N, N, D>(&lanes, &rows, &schur, a_x, qdd, out);
         Ok(())
     }
 
@@ -526,14 +667,28 @@ impl Model {
         let f_raw = c.pad_n_per_m[k] * (x_w + x_psi - l.road[k]);
         let lifted = self.lift_off & (f_raw > c.static_load_n[k]);
         let f = if lifted { c.static_load_n[k] } else { f_raw };
+        // the spring unit: gas (MODEL.md §3) and bar (§9) terms, one of them zero
         let torque_gas = (p - c.p_atm_pa[k]) * c.area_m2[k] * arm_r;
-        let torque_damper = c.damping_n_s_per_m[k] * arm_r * arm_r * psid;
+        let torque_spring = c.bar_rate[k].mul_add(gamma - c.bar_free[k], torque_gas);
+        // the damper: piston (c r² ψ̇) and rotary (c_rot ψ̇) terms, bump or rebound coefficient
+        let bump = psid > 0.0;
+        let c_piston = if bump {
+            c.piston_bump[k]
+        } else {
+            c.piston_rebound[k]
+        };
+        let c_rotary = if bump {
+            c.rotary_bump[k]
+        } else {
+            c.rotary_rebound[k]
+        };
+        let torque_damper = c_rotary.mul_add(psid, c_piston * arm_r * arm_r * psid);
         let torque_stop =
             c.stop_n_m_per_rad[k] * ((c.alpha[k] - gamma).max(0.0) - (gamma - c.bump[k]).max(0.0));
         // (the static moment T_st = (N - m g) S, MODEL.md §3, fused into the sum)
         let q_k = f.mul_add(
             s,
-            ((-c.static_net_load_n[k]).mul_add(s, torque_gas) + torque_damper) - torque_stop,
+            ((-c.static_net_load_n[k]).mul_add(s, torque_spring) + torque_damper) - torque_stop,
         );
         // arm row (paper eqs. 16-17): m S [1,-D,b]·u + (m L² + m S C θ) ψ̈ = -m S g_k - Q_k
         let ms = m * s;
@@ -557,6 +712,8 @@ impl Model {
         v[row::D] = d;
         v[row::CONTACT] = c.static_load_n[k] - f;
         v[row::GAUGE] = p - c.p_atm_pa[k];
+        v[row::SPRING] = torque_spring;
+        v[row::DAMPER_POWER] = torque_damper * psid;
         v[row::FLAGS] = f64::from_bits(flags);
         v
     }
@@ -581,37 +738,40 @@ impl Model {
         terms
     }
 
-    /// The station outputs, the sums over stations (in station order), the 3×3 solve and the
-    /// arm accelerations.
+    /// The station outputs, the sums over stations (in station order), the 3×3 solve with
+    /// the pitch load of a forward acceleration (MODEL.md §11), and the arm accelerations.
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // index loops over several arrays, in a set order
-    fn finish<const L: usize>(
+    fn finish<const L: usize, const N: usize, const D: usize>(
         &self,
         l: &Lanes<L>,
         rows: &[[f64; L]; row::LEN],
         schur: &[[f64; L]; 12],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        a_x: f64,
+        qdd: &mut [f64; D],
+        out: &mut [StationState; N],
     ) {
-        // Whole 32-byte records (three f64 and the flag word), which vectorise; the layout
+        // Whole 48-byte records (five f64 and the flag word), which vectorise; the layout
         // is fixed by `repr(C)` and checked below `StationState`.
-        let records: *mut [u64; 4] = out.as_mut_ptr().cast();
-        for k in 0..STATIONS {
+        let records: *mut [u64; 6] = out.as_mut_ptr().cast();
+        for k in 0..N {
             let record = [
                 l.gamma[k].to_bits(),
                 rows[row::CONTACT][k].to_bits(),
                 rows[row::GAUGE][k].to_bits(),
+                rows[row::SPRING][k].to_bits(),
+                rows[row::DAMPER_POWER][k].to_bits(),
                 rows[row::FLAGS][k].to_bits(),
             ];
-            // SAFETY: `out` holds STATIONS records of 32 bytes aligned to 8; the flag bytes
-            // are 0 or 1 (valid bools) and the rest of the word is padding.
+            // SAFETY: `out` holds N records of 48 bytes aligned to 8; the flag bytes are 0
+            // or 1 (valid bools) and the rest of the word is padding.
             unsafe { records.add(k).write(record) };
         }
         // Schur complement of the arm block: a u = r, u = [Ẍ, θ̈, ϕ̈]. Twelve running sums
         // side by side: each is the station-order sum of `Iterator::sum` (whose -0.0 start
         // is the exact identity), but they pipeline.
         let mut sum: [f64; 12] = std::array::from_fn(|q| schur[q][0]);
-        for k in 1..STATIONS {
+        for k in 1..N {
             for q in 0..12 {
                 sum[q] += schur[q][k];
             }
@@ -628,6 +788,8 @@ impl Model {
             }
             r[i] = sum[4 * i + 3];
         }
+        // pitch: + M_tot h_cg a_x on the left side (exactly r when a_x = 0)
+        r[1] = (-self.pitch_load_kg_m).mul_add(a_x, r[1]);
         let u = solve3(&a, &r);
         qdd[..3].copy_from_slice(&u);
         let [arm] = per_lane!(L, |k| {
@@ -635,7 +797,7 @@ impl Model {
                 self.table.lateral_m[k].mul_add(u[2], (-rows[row::D][k]).mul_add(u[1], u[0]));
             [(-rows[row::MS][k]).mul_add(hull, rows[row::RHS][k]) * rows[row::INV][k]]
         });
-        qdd[3..].copy_from_slice(&arm[..STATIONS]);
+        qdd[3..].copy_from_slice(&arm[..N]);
     }
 }
 
@@ -650,28 +812,34 @@ mod row {
     pub const INV: usize = 7;
     pub const MS: usize = 8;
     pub const D: usize = 9;
-    /// `StationState::contact_force_n`, `gas_gauge_pressure_pa` and the flag word
-    /// (`StationState::flags_word`, as f64 bits).
+    /// The `StationState` outputs: contact force, gauge pressure, spring torque, damper
+    /// power and the flag word (`StationState::flags_word`, as f64 bits).
     pub const CONTACT: usize = 10;
     pub const GAUGE: usize = 11;
-    pub const FLAGS: usize = 12;
-    pub const LEN: usize = 13;
+    pub const SPRING: usize = 12;
+    pub const DAMPER_POWER: usize = 13;
+    pub const FLAGS: usize = 14;
+    pub const LEN: usize = 15;
 }
 
 /// (ψ, ψ̇, road height) of lane `k`: the station's, or at rest for a dummy lane.
 #[inline(always)]
-fn lane_inputs(y: &[f64; STATE], road_m: &[f64; STATIONS], k: usize) -> (f64, f64, f64) {
-    if k < STATIONS {
-        (y[3 + k], y[DOF + 3 + k], road_m[k])
+fn lane_inputs<const N: usize, const D: usize, const S: usize>(
+    y: &[f64; S],
+    road_m: &[f64; N],
+    k: usize,
+) -> (f64, f64, f64) {
+    if k < N {
+        (y[3 + k], y[D + 3 + k], road_m[k])
     } else {
         (0.0, 0.0, 0.0)
     }
 }
 
 impl StationTable {
-    /// Hydro-gas unit of lane `k` at arm angle γ (MODEL.md §3): moment arm r, volume ratio
-    /// V_st / V, and whether the gas volume is exhausted (V ≤ 0). One of the two kinematic
-    /// terms is zero.
+    /// The piston line and hydro-gas unit of lane `k` at arm angle γ (MODEL.md §3): moment
+    /// arm r, volume ratio V_st / V, and whether the gas volume is exhausted (V ≤ 0). One of
+    /// the two kinematic terms is zero (both without a piston line).
     #[inline(always)]
     fn gas_unit(&self, k: usize, gamma: f64, sin_g: f64, cos_g: f64) -> (f64, f64, bool) {
         let stroke = self.lever_lin_m[k].mul_add(
@@ -696,12 +864,12 @@ struct HullState {
 
 impl HullState {
     #[inline(always)]
-    fn new(y: &[f64; STATE]) -> HullState {
+    fn new<const D: usize, const S: usize>(y: &[f64; S]) -> HullState {
         HullState {
             x: y[0],
             th: y[1],
             ph: y[2],
-            thd: y[DOF + 1],
+            thd: y[D + 1],
         }
     }
 }
@@ -711,7 +879,7 @@ struct Lanes<'a, const L: usize> {
     gamma: &'a [f64; L],
     sin_g: &'a [f64; L],
     cos_g: &'a [f64; L],
-    /// Moment arm r of the hydro-gas unit, m.
+    /// Moment arm r of the piston line, m.
     arm_r: &'a [f64; L],
     /// Absolute gas pressure, Pa.
     p: &'a [f64; L],
@@ -785,49 +953,97 @@ pub(crate) fn solve3(a: &[[f64; 3]; 3], r: &[f64; 3]) -> [f64; 3] {
 mod tests {
     use super::*;
     use crate::statics;
+    use crate::suspension::{DamperLaw, RideLaw};
     use crate::vehicle::VehicleSpec;
 
-    fn model() -> Model {
-        let v = VehicleSpec::default().validate().unwrap();
-        let st = statics::solve(&v).unwrap();
-        Model::new(&v, &st)
+    /// The paper tank; the M113-class carrier (torsion bars, rotary dampers, staggered
+    /// sides); the hypothetical 6-station vehicle (torsion bars, asymmetric piston dampers at
+    /// some stations only); and a mixed vehicle (hydro-gas units at the end stations,
+    /// torsion bars between, asymmetric dampers).
+    pub(crate) fn vehicles() -> Vec<(&'static str, Vehicle)> {
+        let file = |text: &str| -> Vehicle {
+            toml::from_str::<VehicleSpec>(text)
+                .unwrap()
+                .validate()
+                .unwrap()
+        };
+        let mut mixed = VehicleSpec::default();
+        use crate::vehicle::{DamperKind, PerStation, SpringKind};
+        let g = SpringKind::HydroGas;
+        let t = SpringKind::TorsionBar;
+        mixed.suspension.kind = PerStation::both_sides([g, t, t, t, t, t, g]);
+        mixed.suspension.bar_rate_n_m_per_rad = Some(PerStation::uniform(3.0e5));
+        mixed.suspension.bar_free_angle_deg = Some(PerStation::uniform(20.0));
+        mixed.damper.kind = PerStation::Sides {
+            left: vec![DamperKind::Piston; 7],
+            right: vec![DamperKind::Rotary; 7],
+        };
+        mixed.damper.coefficient_n_s_per_m = None;
+        mixed.damper.bump_coefficient_n_s_per_m = Some(PerStation::uniform(2.0e5));
+        mixed.damper.rebound_coefficient_n_s_per_m = Some(PerStation::uniform(5.0e5));
+        mixed.damper.coefficient_n_m_s_per_rad = Some(PerStation::uniform(2.5e4));
+        vec![
+            ("paper", VehicleSpec::default().validate().unwrap()),
+            ("m113", file(include_str!("../../../examples/m113-vehicle.toml"))),
+            (
+                "ifv",
+                file(include_str!("../../../examples/hypothetical-ifv-vehicle.toml")),
+            ),
+            ("mixed", mixed.validate().unwrap()),
+        ]
     }
 
-    /// Build the full 17×17 system column by column from the evaluation (A e_j = f(0) - f(e_j)
-    /// is linear in q̈), then check the arrow solve against it, with a naive dense solve.
+    fn model_of(v: &Vehicle) -> Model {
+        let st = statics::solve(v).unwrap();
+        Model::new(v, &st)
+    }
+
+    fn model() -> Model {
+        model_of(&VehicleSpec::default().validate().unwrap())
+    }
+
+    /// An evaluation into fresh buffers.
+    fn eval(m: &Model, y: &[f64], road: &[f64]) -> (Vec<f64>, Vec<StationState>) {
+        let n = m.layout().count();
+        let mut qdd = vec![0.0; 3 + n];
+        let mut out = vec![StationState::default(); n];
+        m.accelerations(y, &Excitation::road(road), &mut qdd, &mut out)
+            .unwrap();
+        (qdd, out)
+    }
+
+    fn state(m: &Model, f: impl Fn(usize) -> f64) -> Vec<f64> {
+        (0..2 * m.layout().dof()).map(f).collect()
+    }
+
+    /// The paper's equations, term by term, for given accelerations (MODEL.md §4), with the
+    /// forces from the law objects: the residuals are zero at the accelerations the arrow solve
+    /// returns, for every vehicle and unit kind.
     #[test]
     fn arrow_solve_satisfies_the_full_equations() {
-        let m = model();
-        let mut y = [0.0; STATE];
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi = 0.01 * ((i as f64) * 1.7).sin();
-        }
-        let road: [f64; STATIONS] = std::array::from_fn(|k| 0.02 * (k as f64).cos());
-        let mut qdd = [0.0; DOF];
-        let mut out = [StationState::default(); STATIONS];
-        m.accelerations(&y, &road, &mut qdd, &mut out).unwrap();
-        // residual of the original (un-eliminated) equations, recomputed independently
-        let res = residuals(&m, &y, &road, &qdd);
-        for (i, r) in res.iter().enumerate() {
-            assert!(r.abs() < 1e-6, "equation {i}: residual {r}");
+        for (name, v) in vehicles() {
+            let m = model_of(&v);
+            let y = state(&m, |i| 0.01 * ((i as f64) * 1.7).sin());
+            let n = m.layout().count();
+            let road: Vec<f64> = (0..n).map(|k| 0.02 * (k as f64).cos()).collect();
+            let (qdd, _) = eval(&m, &y, &road);
+            let res = residuals(&m, &y, &road, &qdd);
+            for (i, r) in res.iter().enumerate() {
+                assert!(r.abs() < 1e-6, "{name}: equation {i}: residual {r}");
+            }
         }
     }
 
-    /// The paper's equations evaluated term by term for given accelerations (MODEL.md §4).
-    fn residuals(
-        m: &Model,
-        y: &[f64; STATE],
-        road: &[f64; STATIONS],
-        qdd: &[f64; DOF],
-    ) -> [f64; DOF] {
+    fn residuals(m: &Model, y: &[f64], road: &[f64], qdd: &[f64]) -> Vec<f64> {
+        let dof = m.layout().dof();
         let (x, th, ph) = (y[0], y[1], y[2]);
-        let thd = y[DOF + 1];
-        let mut res = [0.0; DOF];
+        let thd = y[dof + 1];
+        let mut res = vec![0.0; dof];
         res[0] = m.hull_mass_kg * qdd[0];
         res[1] = m.pitch_inertia * qdd[1];
         res[2] = m.roll_inertia * qdd[2];
-        for (k, c) in m.stations.iter().enumerate() {
-            let (psi, psid, psidd) = (y[3 + k], y[DOF + 3 + k], qdd[3 + k]);
+        for (k, (c, law)) in m.stations.iter().zip(&m.laws).enumerate() {
+            let (psi, psid, psidd) = (y[3 + k], y[dof + 3 + k], qdd[3 + k]);
             let gamma = c.rho + psi;
             let (s, cc) = (c.arm_m * gamma.sin(), c.arm_m * gamma.cos());
             let d = c.ahead_m - s;
@@ -843,23 +1059,7 @@ mod tests {
             } else {
                 f
             };
-            let u = crate::hydrogas::HydroGasUnit {
-                kinematics: c.kinematics,
-                lever_arm_m: c.lever_m,
-                piston_area_m2: c.area_m2,
-                gas_volume_m3: c.gas_volume_m3,
-                charging_pressure_pa: 0.0,
-                atmospheric_pressure_pa: c.p_atm_pa,
-                n_static: 1.0,
-                n_ride: c.n_ride,
-                rebound_angle_rad: c.alpha,
-                bump_angle_rad: c.bump,
-                stop_stiffness_n_m_per_rad: c.stop_n_m_per_rad,
-                damping_n_s_per_m: c.damping_n_s_per_m,
-            };
-            let p = u.ride_pressure_pa(&c.gas, gamma).unwrap();
-            let r = u.moment_arm_m(gamma);
-            let t = u.gas_torque_n_m(p, gamma);
+            let t = law.spring.torque_n_m(gamma).unwrap();
             let t_st = c.static_net_load_n * s;
             res[0] += c.mass_kg * a_k + f;
             res[1] += -c.mass_kg * a_k * d + c.mass_kg * ypsi_dd * (cc + c.below_m) - f * d;
@@ -867,37 +1067,93 @@ mod tests {
             res[3 + k] = c.mass_kg * c.arm_m * c.arm_m * psidd
                 + c.mass_kg * xw_dd * s
                 + (t - t_st)
-                + c.damping_n_s_per_m * r * psid * r
+                + law.damper.torque_n_m(gamma, psid)
                 + f * s
-                - u.stop_torque_n_m(gamma);
+                - law.stops.torque_n_m(gamma);
         }
         res
     }
 
+    /// The fast evaluation and the generic one (`naive`: the law objects, a dense LU and the
+    /// standard library's functions) agree to 1e-12 of the largest acceleration, station
+    /// records included, for every vehicle and unit kind.
+    #[test]
+    fn fast_and_generic_evaluations_agree() {
+        for (name, v) in vehicles() {
+            let m = model_of(&v);
+            let n = m.layout().count();
+            for case in 0..40 {
+                let scale = [0.005, 0.02, 0.06, 0.15][case % 4];
+                let y = state(&m, |i| {
+                    let rate = if i >= m.layout().dof() { 10.0 } else { 1.0 };
+                    rate * scale * ((i * 7 + case * 13) as f64 * 0.37).sin()
+                });
+                let road: Vec<f64> = (0..n)
+                    .map(|k| 0.3 * scale * ((k + case) as f64 * 1.3).cos())
+                    .collect();
+                let (q1, o1) = eval(&m, &y, &road);
+                let mut q2 = vec![0.0; 3 + n];
+                let mut o2 = vec![StationState::default(); n];
+                naive::accelerations(&m, &y, &Excitation::road(&road), &mut q2, &mut o2)
+                    .unwrap();
+                let big = q2.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+                for i in 0..q1.len() {
+                    assert!(
+                        (q1[i] - q2[i]).abs() <= 1e-12 * big,
+                        "{name} case {case} q̈[{i}]: {} vs {}",
+                        q1[i],
+                        q2[i]
+                    );
+                }
+                for (a, b) in o1.iter().zip(&o2) {
+                    let close = |x: f64, y: f64, s: f64| (x - y).abs() <= 1e-12 * (s + y.abs());
+                    assert_eq!(a.arm_angle_rad, b.arm_angle_rad);
+                    // (the contact force is the small difference of the static load and the
+                    // pad force: 1e-12 of the static load)
+                    let load = 1e5;
+                    assert!(close(a.contact_force_n, b.contact_force_n, load), "{a:?} {b:?}");
+                    assert!(close(a.gas_gauge_pressure_pa, b.gas_gauge_pressure_pa, 1.0));
+                    assert!(close(a.spring_torque_n_m, b.spring_torque_n_m, 1.0), "{a:?} {b:?}");
+                    assert!(close(a.damper_power_w, b.damper_power_w, 1e-9), "{a:?} {b:?}");
+                    assert_eq!(
+                        (a.on_rebound_stop, a.on_bump_stop, a.lifted_off),
+                        (b.on_rebound_stop, b.on_bump_stop, b.lifted_off)
+                    );
+                }
+            }
+        }
+    }
+
     /// Everything an evaluation produces, as bits (NaN payloads included), with sentinel
     /// outputs so that "left untouched" is visible too.
-    type Evaluation = (
-        Result<(), GasExhausted>,
-        [u64; DOF],
-        [([u64; 3], bool, bool, bool); STATIONS],
-    );
+    type Evaluation = (Result<(), GasExhausted>, Vec<u64>, Vec<([u64; 5], bool, bool, bool)>);
 
     const SENTINEL: StationState = StationState {
         arm_angle_rad: 7.0,
         contact_force_n: -3.0,
         gas_gauge_pressure_pa: 11.0,
+        spring_torque_n_m: 13.0,
+        damper_power_w: -17.0,
         on_rebound_stop: true,
         on_bump_stop: false,
         lifted_off: true,
     };
 
     fn evaluation(
-        f: impl FnOnce(&mut [f64; DOF], &mut [StationState; STATIONS]) -> Result<(), GasExhausted>,
+        m: &Model,
+        f: impl FnOnce(&mut [f64], &mut [StationState]) -> Result<(), GasExhausted>,
     ) -> Evaluation {
-        let (mut qdd, mut out) = ([-5.0; DOF], [SENTINEL; STATIONS]);
+        let n = m.layout().count();
+        let (mut qdd, mut out) = (vec![-5.0; 3 + n], vec![SENTINEL; n]);
         let r = f(&mut qdd, &mut out);
         let station = |s: &StationState| {
-            let v = [s.arm_angle_rad, s.contact_force_n, s.gas_gauge_pressure_pa];
+            let v = [
+                s.arm_angle_rad,
+                s.contact_force_n,
+                s.gas_gauge_pressure_pa,
+                s.spring_torque_n_m,
+                s.damper_power_w,
+            ];
             (
                 v.map(f64::to_bits),
                 s.on_rebound_stop,
@@ -905,24 +1161,30 @@ mod tests {
                 s.lifted_off,
             )
         };
-        (r, qdd.map(f64::to_bits), out.each_ref().map(station))
+        (
+            r,
+            qdd.iter().map(|v| v.to_bits()).collect(),
+            out.iter().map(station).collect(),
+        )
     }
 
     /// States from small motions to absurd ones: suspension travel, lift-off, both stops,
     /// exhausted gas, angles beyond the sine kernel's range and non-finite values.
-    fn varied_states() -> Vec<([f64; STATE], [f64; STATIONS])> {
+    fn varied_states(m: &Model) -> Vec<(Vec<f64>, Vec<f64>)> {
+        let dof = m.layout().dof();
+        let n = m.layout().count();
         let mut v = Vec::new();
         for case in 0..400 {
             let scale = [0.01, 0.08, 0.4, 1.2][case % 4];
-            let mut y: [f64; STATE] = std::array::from_fn(|i| {
-                let rate = if i >= DOF { 10.0 } else { 1.0 };
+            let mut y = state(m, |i| {
+                let rate = if i >= dof { 10.0 } else { 1.0 };
                 rate * scale * ((i * 7 + case * 13) as f64 * 0.37).sin()
             });
-            let road: [f64; STATIONS] =
-                std::array::from_fn(|k| 0.3 * scale * ((k + case) as f64 * 1.3).cos());
+            let road: Vec<f64> = (0..n)
+                .map(|k| 0.3 * scale * ((k + case) as f64 * 1.3).cos())
+                .collect();
             if case % 40 == 39 {
-                y[3 + case % STATIONS] =
-                    [2.0e5, -3.0e7, f64::NAN, f64::INFINITY, 1e300][case / 40 % 5];
+                y[3 + case % n] = [2.0e5, -3.0e7, f64::NAN, f64::INFINITY, 1e300][case / 40 % 5];
             }
             v.push((y, road));
         }
@@ -943,48 +1205,48 @@ mod tests {
         all[..=best].to_vec()
     }
 
-    fn accelerations_with(
-        m: &Model,
-        simd: Simd,
-        (y, road): &([f64; STATE], [f64; STATIONS]),
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
-    ) -> Result<(), GasExhausted> {
-        match simd {
-            Simd::Portable => m.accelerations_portable(y, road, qdd, out),
-            // SAFETY (both): `builds` lists only what the CPU has.
-            #[cfg(target_arch = "x86_64")]
-            Simd::Avx2 => unsafe { m.accelerations_avx2(y, road, qdd, out) },
-            #[cfg(target_arch = "x86_64")]
-            Simd::Avx512 => unsafe { m.accelerations_avx512(y, road, qdd, out) },
-        }
+    fn with_build(m: &Model, simd: Simd) -> Model {
+        Model { simd, ..m.clone() }
     }
 
     /// Every vector build the CPU has gives the portable build's bits (the same operations,
-    /// fused multiply-adds included, in the same order;
-    /// the portable build runs 14 lanes, the vector builds 16), including through lift-off,
-    /// the stops, exhausted gas and the standard-library fallbacks.
+    /// fused multiply-adds included, in the same order; the portable build runs the stations
+    /// only, the vector builds whole vectors of lanes), including through lift-off, the
+    /// stops, exhausted gas and the standard-library fallbacks, for every vehicle.
     #[test]
     fn vector_and_portable_builds_agree_bit_for_bit() {
-        let m = model();
-        let (mut lifted, mut stops, mut errors, mut fallbacks) = (0, 0, 0, 0);
-        for (case, state) in varied_states().iter().enumerate() {
-            let portable = evaluation(|q, o| accelerations_with(&m, Simd::Portable, state, q, o));
-            match &portable {
-                (Err(_), ..) => errors += 1,
-                (Ok(()), _, out) => {
-                    lifted += out.iter().filter(|s| s.3).count();
-                    stops += out.iter().filter(|s| s.1 || s.2).count();
+        for (name, v) in vehicles() {
+            let m = model_of(&v);
+            let (mut lifted, mut stops, mut errors, mut fallbacks) = (0, 0, 0, 0);
+            let portable_model = with_build(&m, Simd::Portable);
+            for (case, (y, road)) in varied_states(&m).iter().enumerate() {
+                let excitation = Excitation::road(road);
+                let portable = evaluation(&m, |q, o| {
+                    portable_model.accelerations(y, &excitation, q, o)
+                });
+                match &portable {
+                    (Err(_), ..) => errors += 1,
+                    (Ok(()), _, out) => {
+                        lifted += out.iter().filter(|s| s.3).count();
+                        stops += out.iter().filter(|s| s.1 || s.2).count();
+                    }
+                }
+                let n = m.layout().count();
+                let in_range = (0..n).all(|k| (m.table.rho[k] + y[3 + k]).abs() <= 1e5);
+                fallbacks += usize::from(!in_range);
+                for simd in builds() {
+                    let built = with_build(&m, simd);
+                    let vector =
+                        evaluation(&m, |q, o| built.accelerations(y, &excitation, q, o));
+                    assert_eq!(portable, vector, "{name} case {case}, {simd:?}");
                 }
             }
-            let in_range = (0..STATIONS).all(|k| (m.table.rho[k] + state.0[3 + k]).abs() <= 1e5);
-            fallbacks += usize::from(!in_range);
-            for simd in builds() {
-                let vector = evaluation(|q, o| accelerations_with(&m, simd, state, q, o));
-                assert_eq!(portable, vector, "case {case}, {simd:?}");
-            }
+            let gas = m.any_gas;
+            assert!(
+                lifted > 100 && stops > 100 && (errors > 10 || !gas) && fallbacks > 5,
+                "{name}: {lifted} {stops} {errors} {fallbacks}"
+            );
         }
-        assert!(lifted > 100 && stops > 100 && errors > 10 && fallbacks > 5);
     }
 
     /// The fast path (kernels, one range test) and the exact-fallback path agree bit for bit
@@ -992,15 +1254,25 @@ mod tests {
     /// definition the fast path shortcuts.
     #[test]
     fn fast_path_matches_the_fallback_path() {
-        let m = model();
-        let mut errors = 0;
-        for (case, (y, road)) in varied_states().iter().enumerate() {
-            let fast = evaluation(|q, o| m.accelerations(y, road, q, o));
-            let exact = evaluation(|q, o| m.accelerations_exact_fallbacks(y, road, q, o));
-            assert_eq!(fast, exact, "case {case}");
-            errors += usize::from(fast.0.is_err());
+        for (name, v) in vehicles() {
+            let m = model_of(&v);
+            for (case, (y, road)) in varied_states(&m).iter().enumerate() {
+                let excitation = Excitation::road(road);
+                let fast = evaluation(&m, |q, o| m.accelerations(y, &excitation, q, o));
+                let exact = evaluation(&m, |q, o| {
+                    for_station_count!(m.layout().count(), |N, L, D, S| {
+                        m.accelerations_exact_fallbacks::<N, D, S>(
+                            y.as_slice().try_into().unwrap(),
+                            road.as_slice().try_into().unwrap(),
+                            0.0,
+                            q.try_into().unwrap(),
+                            o.try_into().unwrap(),
+                        )
+                    })
+                });
+                assert_eq!(fast, exact, "{name} case {case}");
+            }
         }
-        assert!(errors > 10);
     }
 
     /// An exhausted gas volume names the first such station and leaves q̈ and the station
@@ -1008,12 +1280,15 @@ mod tests {
     #[test]
     fn exhausted_gas_names_the_first_station_and_touches_nothing() {
         let m = model();
-        let mut y = [0.0; STATE];
+        let mut y = vec![0.0; 34];
         // far beyond the bump stop at stations 4 and 9: the piston sweeps the whole volume
         for k in [9, 4] {
             y[3 + k] = 1.5;
         }
-        let (r, qdd, out) = evaluation(|q, o| m.accelerations(&y, &[0.0; STATIONS], q, o));
+        let road = [0.0; 14];
+        let (r, qdd, out) = evaluation(&m, |q, o| {
+            m.accelerations(&y, &Excitation::road(&road), q, o)
+        });
         let gamma = m.table.rho[4] + 1.5;
         assert_eq!(
             r,
@@ -1022,68 +1297,25 @@ mod tests {
                 arm_angle_rad: gamma
             })
         );
-        assert_eq!(qdd, [(-5.0f64).to_bits(); DOF]);
-        let sentinel = evaluation(|_, _| Ok(())).2;
+        assert_eq!(qdd, vec![(-5.0f64).to_bits(); 17]);
+        let sentinel = evaluation(&m, |_, _| Ok(())).2;
         assert_eq!(out, sentinel);
     }
 
-    /// The station records (written as whole 64-bit words) hold each field where it
-    /// belongs: against the naive baseline's independently assembled `StationState`s, for
-    /// states that put stations on both stops and in the air.
-    #[test]
-    fn station_records_match_the_naive_evaluation() {
-        let m = model();
-        let (mut rebound, mut bump, mut lifted) = (0, 0, 0);
-        for (y, road) in varied_states()
-            .iter()
-            .filter(|(y, _)| y.iter().all(|v| v.abs() < 1e3))
-        {
-            let (mut q1, mut q2) = ([0.0; DOF], [0.0; DOF]);
-            let (mut o1, mut o2) = ([SENTINEL; STATIONS], [StationState::default(); STATIONS]);
-            let r1 = m.accelerations(y, road, &mut q1, &mut o1);
-            let r2 = naive::accelerations(&m, y, road, &mut q2, &mut o2);
-            assert_eq!(r1.is_ok(), r2.is_ok());
-            if r1.is_err() {
-                continue;
-            }
-            for (a, b) in o1.iter().zip(&o2) {
-                assert_eq!(a.arm_angle_rad, b.arm_angle_rad);
-                let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * (1.0 + y.abs());
-                assert!(close(a.contact_force_n, b.contact_force_n), "{a:?} {b:?}");
-                assert!(
-                    close(a.gas_gauge_pressure_pa, b.gas_gauge_pressure_pa),
-                    "{a:?} {b:?}"
-                );
-                assert_eq!(
-                    (a.on_rebound_stop, a.on_bump_stop, a.lifted_off),
-                    (b.on_rebound_stop, b.on_bump_stop, b.lifted_off),
-                    "{a:?} {b:?}"
-                );
-                rebound += usize::from(a.on_rebound_stop);
-                bump += usize::from(a.on_bump_stop);
-                lifted += usize::from(a.lifted_off);
-            }
-        }
-        assert!(
-            rebound > 50 && bump > 50 && lifted > 50,
-            "{rebound} {bump} {lifted}"
-        );
-    }
-
     /// An arm angle beyond the sine kernel's range takes the standard library for every
-    /// station, as the naive baseline (which uses it throughout) does.
+    /// station, as the generic evaluation (which uses it throughout) does.
     #[test]
     fn angles_out_of_kernel_range_fall_back_to_the_standard_library() {
         let m = model();
-        let mut y: [f64; STATE] = std::array::from_fn(|i| 0.01 * (i as f64 * 0.9).sin());
+        let mut y: Vec<f64> = (0..34).map(|i| 0.01 * (i as f64 * 0.9).sin()).collect();
         y[3 + 6] = 2.0 * std::f64::consts::PI * 40_000.0;
-        let road = [0.0; STATIONS];
-        let (mut q1, mut q2) = ([0.0; DOF], [0.0; DOF]);
-        let (mut o1, mut o2) = ([SENTINEL; STATIONS], [StationState::default(); STATIONS]);
-        m.accelerations(&y, &road, &mut q1, &mut o1).unwrap();
-        naive::accelerations(&m, &y, &road, &mut q2, &mut o2).unwrap();
+        let road = [0.0; 14];
+        let (q1, o1) = eval(&m, &y, &road);
+        let mut q2 = vec![0.0; 17];
+        let mut o2 = vec![StationState::default(); 14];
+        naive::accelerations(&m, &y, &Excitation::road(&road), &mut q2, &mut o2).unwrap();
         let scale = q2.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        for i in 0..DOF {
+        for i in 0..17 {
             assert!(
                 (q1[i] - q2[i]).abs() <= 1e-9 * scale,
                 "q̈[{i}]: {} vs {}",
@@ -1096,12 +1328,32 @@ mod tests {
 
     #[test]
     fn rests_exactly_at_static_equilibrium() {
+        for (name, v) in vehicles() {
+            let m = model_of(&v);
+            let y = vec![0.0; 2 * m.layout().dof()];
+            let (qdd, out) = eval(&m, &y, &vec![0.0; m.layout().count()]);
+            assert!(qdd.iter().all(|a| a.abs() < 1e-9), "{name}: {qdd:?}");
+            assert!(out.iter().all(|s| s.damper_power_w == 0.0));
+        }
+    }
+
+    /// A forward acceleration loads the pitch balance by M_tot h_cg a_x (MODEL.md §11): at
+    /// rest, braking pitches the nose down (θ̈ > 0) and the two evaluations agree.
+    #[test]
+    fn braking_pitches_the_nose_down() {
         let m = model();
-        let y = [0.0; STATE];
-        let mut qdd = [1.0; DOF];
-        let mut out = [StationState::default(); STATIONS];
-        m.accelerations(&y, &[0.0; STATIONS], &mut qdd, &mut out)
-            .unwrap();
-        assert!(qdd.iter().all(|a| a.abs() < 1e-9), "{qdd:?}");
+        let y = vec![0.0; 34];
+        let road = [0.0; 14];
+        let braking = Excitation {
+            road_m: &road,
+            longitudinal_acc_m_s2: -3.0,
+        };
+        let mut q1 = vec![0.0; 17];
+        let mut o = vec![StationState::default(); 14];
+        m.accelerations(&y, &braking, &mut q1, &mut o).unwrap();
+        let mut q2 = vec![0.0; 17];
+        naive::accelerations(&m, &y, &braking, &mut q2, &mut o).unwrap();
+        assert!(q1[1] > 0.0, "{q1:?}");
+        assert!((q1[1] - q2[1]).abs() < 1e-12 * q1[1].abs());
     }
 }

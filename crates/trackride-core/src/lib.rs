@@ -1,7 +1,10 @@
-//! trackride-core: the 17-DOF non-linear ride model of a tracked vehicle with trailing-arm
-//! hydro-gas suspension (Banerjee, Balamurugan & Krishnakumar, ICOVP 2015), as specified in
-//! MODEL.md: vehicle description, hydro-gas units, static equilibrium, equations of motion,
-//! integrators and the simulation loop.
+//! trackride-core: the non-linear ride model of a tracked vehicle with trailing-arm
+//! suspension (Banerjee, Balamurugan & Krishnakumar, ICOVP 2015), generalised to any station
+//! count and unit kind as specified in MODEL.md: vehicle description (`vehicle`), the force
+//! laws between hull and arm (`suspension`: hydro-gas units, torsion bars, piston and rotary
+//! dampers, stops), static equilibrium (`statics`), the equations of motion (`eom`),
+//! integrators (`integrate`), the simulation loop with its observers (`simulate`) and the run
+//! statistics (`summary`).
 //!
 //! ```no_run
 //! use trackride_core::{Prepared, vehicle::VehicleSpec};
@@ -12,18 +15,18 @@
 
 pub mod eom;
 pub mod error;
-pub mod hydrogas;
 pub mod integrate;
-pub mod scenario;
 pub mod simulate;
 pub mod statics;
 pub mod summary;
+pub mod suspension;
 pub mod units;
 pub mod vehicle;
 
+pub use eom::{Excitation, StationState};
 pub use error::{SimulationError, SpecError, StaticError};
-pub use scenario::{Scenario, ScenarioSpec};
-pub use simulate::{Formulation, Observer, RunParameters, RunStats, Sample, WheelPath};
+pub use integrate::IntegratorChoice;
+pub use simulate::{Formulation, Ignore, Observer, RunParameters, RunStats, Sample, WheelPath};
 pub use summary::{Recorder, Summary, SummaryBuilder};
 
 use eom::Model;
@@ -82,7 +85,8 @@ impl Prepared {
         stats_from_s: f64,
         observer: &mut dyn Observer,
     ) -> Result<(Summary, Vec<f64>, RunStats), SimulationError> {
-        let mut builder = SummaryBuilder::new(stats_from_s, self.vehicle.gravity_m_s2);
+        let mut builder =
+            SummaryBuilder::new(stats_from_s, self.vehicle.gravity_m_s2, self.vehicle.layout);
         let stats = self.run(profile, params, &mut (&mut builder, observer))?;
         let summary = builder.finish();
         Ok((summary, builder.into_driver_acc(), stats))

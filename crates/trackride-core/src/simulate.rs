@@ -1,16 +1,18 @@
-//! The simulation loop: the model driven over a terrain profile at constant speed, each output
-//! sample handed to an `Observer`. RK4 steps land on the output times; the adaptive pairs
-//! (Tsit5, Dopri5) step freely and their outputs are read from their continuous extension.
+//! The simulation loop: a formulation of the equations of motion driven over a terrain
+//! profile at constant speed, each output sample handed to an `Observer`. RK4 steps land on
+//! the output times; the adaptive pairs (Tsit5, Dopri5) step freely and their outputs are read
+//! from their continuous extension. The loop runs on fixed-size arrays, one build per station
+//! count (`eom::sizes`).
 
-use crate::eom::{DOF, GasExhausted, Model, STATE, StationState};
+use crate::eom::sizes::for_station_count;
+use crate::eom::{Excitation, GasExhausted, Model, StationState};
 use crate::error::SimulationError;
 use crate::integrate::{
-    Adaptive, AdaptiveMethod, Dopri5, IntegrationError, Integrator, IntegratorStats, OdeSystem,
-    Pair, Rk4, Tsit5,
+    Adaptive, AdaptiveMethod, Dopri5, IntegrationError, Integrator, IntegratorChoice,
+    IntegratorStats, OdeSystem, Pair, Rk4, Tsit5,
 };
-use crate::scenario::IntegratorChoice;
 use crate::statics::StaticSolution;
-use crate::vehicle::{STATIONS, STATIONS_PER_SIDE, StationId, Vehicle};
+use crate::vehicle::{Layout, Vehicle};
 use trackride_terrain::{Profile, Track};
 
 /// Numerical settings of a run.
@@ -25,27 +27,30 @@ pub struct RunParameters {
 /// Where each station meets the terrain: which track and how far behind the leading wheel.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WheelPath {
-    pub track: [Track; STATIONS],
+    pub track: Vec<Track>,
     /// Δ_k: static wheel-centre distance behind the leading wheel, m (MODEL.md §6).
-    pub delay_m: [f64; STATIONS],
+    pub delay_m: Vec<f64>,
 }
 
 impl WheelPath {
     pub fn new(v: &Vehicle, st: &StaticSolution) -> WheelPath {
-        let x: [f64; STATIONS] = std::array::from_fn(|k| {
-            let s = &v.stations[k];
-            s.pivot_from_rear_m - s.arm_length_m * st.stations[k].arm_angle_rad.sin()
-        });
+        let x: Vec<f64> = v
+            .stations
+            .iter()
+            .zip(&st.stations)
+            .map(|(s, ss)| s.pivot_from_rear_m - s.arm_length_m * ss.arm_angle_rad.sin())
+            .collect();
         let lead = x.iter().copied().fold(f64::MIN, f64::max);
         WheelPath {
-            track: std::array::from_fn(|k| {
-                if k < STATIONS_PER_SIDE {
-                    Track::Left
-                } else {
-                    Track::Right
-                }
-            }),
-            delay_m: std::array::from_fn(|k| lead - x[k]),
+            track: v
+                .stations
+                .iter()
+                .map(|s| match s.id.side {
+                    crate::vehicle::Side::Left => Track::Left,
+                    crate::vehicle::Side::Right => Track::Right,
+                })
+                .collect(),
+            delay_m: x.iter().map(|x| lead - x).collect(),
         }
     }
     /// Longest delay (leading to trailing wheel), m.
@@ -60,16 +65,18 @@ pub struct Sample<'a> {
     pub t_s: f64,
     /// Distance travelled by the leading wheel, m.
     pub distance_m: f64,
-    /// [q, q̇] about the static equilibrium.
-    pub state: &'a [f64; STATE],
-    pub accelerations: &'a [f64; DOF],
+    /// [q, q̇] about the static equilibrium (2 (3 + 2n) values).
+    pub state: &'a [f64],
+    /// q̈ (3 + 2n values).
+    pub accelerations: &'a [f64],
     /// Driver's vertical acceleration, m/s².
     pub driver_acc_m_s2: f64,
     /// Driver's vertical displacement from static, m.
     pub driver_disp_m: f64,
-    pub stations: &'a [StationState; STATIONS],
+    /// One record per station.
+    pub stations: &'a [StationState],
     /// Terrain height under each wheel, m.
-    pub road_m: &'a [f64; STATIONS],
+    pub road_m: &'a [f64],
 }
 
 /// Receives every output sample (recorders, CSV writers, statistics).
@@ -99,6 +106,13 @@ impl<O: Observer + ?Sized> Observer for &mut O {
     }
 }
 
+/// An observer that ignores samples.
+pub struct Ignore;
+
+impl Observer for Ignore {
+    fn observe(&mut self, _: &Sample<'_>) {}
+}
+
 /// What a finished run reports about itself.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunStats {
@@ -106,95 +120,131 @@ pub struct RunStats {
     pub samples: u64,
 }
 
-/// Equations of motion `q̈ = q̈(y, road)` on the state y = [q − q_static, q̇] of MODEL.md §1
-/// (bounce, pitch, roll, 14 arm rotations), with the driver's outputs. The paper's `Model`
-/// is one; the multibody reference of trackride-validate is another: both run through the
-/// same loop, integrators and observers.
-pub trait Formulation {
+/// Equations of motion `q̈ = q̈(y, excitation)` on the state y = [q − q_static, q̇] of
+/// MODEL.md §1 (bounce, pitch, roll, 2n arm rotations), with the driver's outputs. The
+/// paper's `Model` is one; the multibody reference (trackride-multibody) another: both run
+/// through the same loop, integrators and observers.
+pub trait Formulation: Sync {
     /// Short name for reports ("paper", "multibody").
     fn name(&self) -> &'static str;
-    /// Generalised accelerations for state `y` and the terrain height under each wheel (m).
+    /// The vehicle's stations.
+    fn layout(&self) -> Layout;
+    /// Generalised accelerations for state `y` and the excitation (the terrain height under
+    /// each wheel, m, and the forward acceleration); one record per station into `out`.
     fn accelerations(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64],
+        input: &Excitation,
+        qdd: &mut [f64],
+        out: &mut [StationState],
     ) -> Result<(), GasExhausted>;
     /// Driver's vertical acceleration, m/s² (MODEL.md §7).
-    fn driver_acceleration(&self, y: &[f64; STATE], qdd: &[f64; DOF]) -> f64;
+    fn driver_acceleration(&self, y: &[f64], qdd: &[f64]) -> f64;
     /// Driver's vertical displacement from static, m.
-    fn driver_displacement(&self, y: &[f64; STATE]) -> f64;
+    fn driver_displacement(&self, y: &[f64]) -> f64;
 }
 
 impl Formulation for Model {
     fn name(&self) -> &'static str {
         "paper"
     }
+    fn layout(&self) -> Layout {
+        Model::layout(self)
+    }
     #[inline(always)]
     fn accelerations(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64],
+        input: &Excitation,
+        qdd: &mut [f64],
+        out: &mut [StationState],
     ) -> Result<(), GasExhausted> {
-        Model::accelerations(self, y, road_m, qdd, out)
+        Model::accelerations(self, y, input, qdd, out)
     }
-    fn driver_acceleration(&self, _y: &[f64; STATE], qdd: &[f64; DOF]) -> f64 {
+    fn driver_acceleration(&self, _y: &[f64], qdd: &[f64]) -> f64 {
         Model::driver_acceleration(self, qdd)
     }
-    fn driver_displacement(&self, y: &[f64; STATE]) -> f64 {
+    fn driver_displacement(&self, y: &[f64]) -> f64 {
         Model::driver_displacement(self, y)
     }
 }
 
-/// The paper's equations solved by the benchmark's dense baseline (`eom::naive`).
-struct Naive<'a>(&'a Model);
+/// The paper's equations solved by the generic, dense baseline (`eom::naive`).
+pub struct Naive<'a>(pub &'a Model);
 
 impl Formulation for Naive<'_> {
     fn name(&self) -> &'static str {
         "paper (naive dense solve)"
     }
+    fn layout(&self) -> Layout {
+        self.0.layout()
+    }
     fn accelerations(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64],
+        input: &Excitation,
+        qdd: &mut [f64],
+        out: &mut [StationState],
     ) -> Result<(), GasExhausted> {
-        crate::eom::naive::accelerations(self.0, y, road_m, qdd, out)
+        crate::eom::naive::accelerations(self.0, y, input, qdd, out)
     }
-    fn driver_acceleration(&self, _y: &[f64; STATE], qdd: &[f64; DOF]) -> f64 {
+    fn driver_acceleration(&self, _y: &[f64], qdd: &[f64]) -> f64 {
         self.0.driver_acceleration(qdd)
     }
-    fn driver_displacement(&self, y: &[f64; STATE]) -> f64 {
+    fn driver_displacement(&self, y: &[f64]) -> f64 {
         self.0.driver_displacement(y)
     }
 }
 
-/// A formulation on its road: the ODE system the integrators see.
-struct Driven<'a, F: ?Sized> {
-    model: &'a F,
+/// A formulation on its road: the ODE system the integrators see, with `N` stations, `D`
+/// degrees of freedom and `S` states.
+struct Driven<'a, const N: usize, const D: usize, const S: usize> {
+    model: &'a dyn Formulation,
     /// None: flat ground at the static contact level.
-    road: Option<(&'a Profile, &'a WheelPath)>,
+    road: Option<&'a Profile>,
+    track: [Track; N],
+    delay_m: [f64; N],
     speed_m_s: f64,
-    heights: [f64; STATIONS],
-    qdd: [f64; DOF],
-    stations: [StationState; STATIONS],
+    heights: [f64; N],
+    qdd: [f64; D],
+    stations: [StationState; N],
 }
 
-impl<F: Formulation + ?Sized> Driven<'_, F> {
-    #[inline(always)]
-    fn road_at(&mut self, t: f64) {
-        if let Some((profile, path)) = self.road {
-            let s = self.speed_m_s * t;
-            let at_m: [f64; STATIONS] = std::array::from_fn(|k| s - path.delay_m[k]);
-            profile.heights(&path.track, &at_m, &mut self.heights);
+impl<'a, const N: usize, const D: usize, const S: usize> Driven<'a, N, D, S> {
+    fn new(
+        model: &'a dyn Formulation,
+        road: Option<(&'a Profile, &WheelPath)>,
+        speed_m_s: f64,
+    ) -> Self {
+        let (track, delay_m) = match road {
+            Some((_, path)) => (
+                std::array::from_fn(|k| path.track[k]),
+                std::array::from_fn(|k| path.delay_m[k]),
+            ),
+            None => ([Track::Left; N], [0.0; N]),
+        };
+        Driven {
+            model,
+            road: road.map(|(p, _)| p),
+            track,
+            delay_m,
+            speed_m_s,
+            heights: [0.0; N],
+            qdd: [0.0; D],
+            stations: [StationState::default(); N],
         }
     }
 
-    fn sample<'s>(&'s self, t: f64, y: &'s [f64; STATE]) -> Sample<'s> {
+    #[inline(always)]
+    fn road_at(&mut self, t: f64) {
+        if let Some(profile) = self.road {
+            let s = self.speed_m_s * t;
+            let at_m: [f64; N] = std::array::from_fn(|k| s - self.delay_m[k]);
+            profile.heights(&self.track, &at_m, &mut self.heights);
+        }
+    }
+
+    fn sample<'s>(&'s self, t: f64, y: &'s [f64; S]) -> Sample<'s> {
         Sample {
             t_s: t,
             distance_m: self.speed_m_s * t,
@@ -206,6 +256,24 @@ impl<F: Formulation + ?Sized> Driven<'_, F> {
             road_m: &self.heights,
         }
     }
+
+    fn error(&self, e: IntegrationError<Exhausted>) -> SimulationError {
+        let layout = self.model.layout();
+        match e {
+            IntegrationError::System(Exhausted { t, what }) => SimulationError::GasExhausted {
+                t_s: t,
+                station: layout.id(what.station).to_string(),
+                arm_angle_deg: what.arm_angle_rad.to_degrees(),
+            },
+            IntegrationError::StepUnderflow { t, h } => {
+                SimulationError::StepUnderflow { t_s: t, h_s: h }
+            }
+            IntegrationError::NonFinite { t, index } => SimulationError::NonFinite {
+                t_s: t,
+                where_: state_name(layout, index),
+            },
+        }
+    }
 }
 
 /// The gas of a station was exhausted at time `t`.
@@ -214,67 +282,48 @@ struct Exhausted {
     what: GasExhausted,
 }
 
-impl<F: Formulation + ?Sized> OdeSystem<STATE> for Driven<'_, F> {
+impl<const N: usize, const D: usize, const S: usize> OdeSystem<S> for Driven<'_, N, D, S> {
     type Error = Exhausted;
     #[inline(always)]
-    fn rhs(&mut self, t: f64, y: &[f64; STATE], dy: &mut [f64; STATE]) -> Result<(), Exhausted> {
+    fn rhs(&mut self, t: f64, y: &[f64; S], dy: &mut [f64; S]) -> Result<(), Exhausted> {
         self.road_at(t);
         self.model
-            .accelerations(y, &self.heights, &mut self.qdd, &mut self.stations)
+            .accelerations(
+                y,
+                &Excitation::road(&self.heights),
+                &mut self.qdd,
+                &mut self.stations,
+            )
             .map_err(|what| Exhausted { t, what })?;
-        dy[..DOF].copy_from_slice(&y[DOF..]);
-        dy[DOF..].copy_from_slice(&self.qdd);
+        dy[..D].copy_from_slice(&y[D..]);
+        dy[D..].copy_from_slice(&self.qdd);
         Ok(())
     }
     /// Three bits per station: lifted off, on the rebound stop, on the bump stop.
-    fn regime(&self) -> u64 {
+    fn regime(&self) -> u128 {
         self.stations.iter().enumerate().fold(0, |bits, (k, s)| {
-            let b = s.lifted_off as u64
-                | (s.on_rebound_stop as u64) << 1
-                | (s.on_bump_stop as u64) << 2;
+            let b = s.lifted_off as u128
+                | (s.on_rebound_stop as u128) << 1
+                | (s.on_bump_stop as u128) << 2;
             bits | b << (3 * k)
         })
     }
 }
 
 /// Name of state component `i` for error messages.
-fn state_name(i: usize) -> String {
-    let j = i % DOF;
+fn state_name(layout: Layout, i: usize) -> String {
+    let dof = layout.dof();
+    let j = i % dof;
     let what = match j {
         0 => "bounce".to_string(),
         1 => "pitch".to_string(),
         2 => "roll".to_string(),
-        _ => format!("arm {}", StationId::from_index(j - 3)),
+        _ => format!("arm {}", layout.id(j - 3)),
     };
-    if i >= DOF {
+    if i >= dof {
         format!("{what} rate")
     } else {
         what
-    }
-}
-
-impl SimulationError {
-    fn from_system(e: Exhausted) -> Self {
-        SimulationError::from(IntegrationError::System(e))
-    }
-}
-
-impl From<IntegrationError<Exhausted>> for SimulationError {
-    fn from(e: IntegrationError<Exhausted>) -> Self {
-        match e {
-            IntegrationError::System(Exhausted { t, what }) => SimulationError::GasExhausted {
-                t_s: t,
-                station: StationId::from_index(what.station).to_string(),
-                arm_angle_deg: what.arm_angle_rad.to_degrees(),
-            },
-            IntegrationError::StepUnderflow { t, h } => {
-                SimulationError::StepUnderflow { t_s: t, h_s: h }
-            }
-            IntegrationError::NonFinite { t, index } => SimulationError::NonFinite {
-                t_s: t,
-                where_: state_name(index),
-            },
-        }
     }
 }
 
@@ -304,8 +353,8 @@ pub fn run_naive(
 }
 
 /// `run` for any formulation, each station at its track and delay in `path`.
-pub fn run_formulation<F: Formulation + ?Sized>(
-    model: &F,
+pub fn run_formulation(
+    model: &dyn Formulation,
     path: &WheelPath,
     profile: &Profile,
     p: &RunParameters,
@@ -318,22 +367,17 @@ pub fn run_formulation<F: Formulation + ?Sized>(
             needed_m,
         });
     }
-    let mut sys = Driven {
-        model,
-        road: Some((profile, path)),
-        speed_m_s: p.speed_m_s,
-        heights: [0.0; STATIONS],
-        qdd: [0.0; DOF],
-        stations: [StationState::default(); STATIONS],
-    };
-    drive(
-        &mut sys,
-        [0.0; STATE],
-        p.duration_s,
-        p.output_rate_hz,
-        p.integrator,
-        observer,
-    )
+    for_station_count!(model.layout().count(), |N, L, D, S| {
+        let mut sys = Driven::<N, D, S>::new(model, Some((profile, path)), p.speed_m_s);
+        drive(
+            &mut sys,
+            [0.0; S],
+            p.duration_s,
+            p.output_rate_hz,
+            p.integrator,
+            observer,
+        )
+    })
 }
 
 /// Samples a run of `duration_s` at `rate_hz` hands to its observer: t = 0 and every
@@ -347,38 +391,34 @@ pub fn output_time_s(i: u64, rate_hz: f64) -> f64 {
     i as f64 / rate_hz
 }
 
-/// Free motion on flat ground from the deviation state `y0`, sampled at `rate_hz` (free
-/// decay, energy checks).
-pub fn free_motion<F: Formulation + ?Sized>(
-    model: &F,
-    y0: &[f64; STATE],
+/// Free motion on flat ground from the deviation state `y0` (2 (3 + 2n) values), sampled at
+/// `rate_hz` (free decay, energy checks).
+pub fn free_motion(
+    model: &dyn Formulation,
+    y0: &[f64],
     duration_s: f64,
     rate_hz: f64,
     integrator: IntegratorChoice,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
-    let mut sys = Driven {
-        model,
-        road: None,
-        speed_m_s: 0.0,
-        heights: [0.0; STATIONS],
-        qdd: [0.0; DOF],
-        stations: [StationState::default(); STATIONS],
-    };
-    drive(&mut sys, *y0, duration_s, rate_hz, integrator, observer)
+    for_station_count!(model.layout().count(), |N, L, D, S| {
+        let mut sys = Driven::<N, D, S>::new(model, None, 0.0);
+        let y: [f64; S] = y0.try_into().expect("the state holds 2 (3 + 2n) values");
+        drive(&mut sys, y, duration_s, rate_hz, integrator, observer)
+    })
 }
 
-fn drive<F: Formulation + ?Sized>(
-    sys: &mut Driven<'_, F>,
-    mut y: [f64; STATE],
+fn drive<const N: usize, const D: usize, const S: usize>(
+    sys: &mut Driven<'_, N, D, S>,
+    mut y: [f64; S],
     duration_s: f64,
     rate_hz: f64,
     integrator: IntegratorChoice,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
-    let mut dy = [0.0; STATE];
+    let mut dy = [0.0; S];
     sys.rhs(0.0, &y, &mut dy)
-        .map_err(SimulationError::from_system)?;
+        .map_err(|e| sys.error(IntegrationError::System(e)))?;
     observer.observe(&sys.sample(0.0, &y));
     let n_out = output_samples(duration_s, rate_hz) - 1;
     let integrator = match integrator {
@@ -409,30 +449,30 @@ fn drive<F: Formulation + ?Sized>(
     })
 }
 
-fn march<I: Integrator<STATE>, F: Formulation + ?Sized>(
+fn march<I: Integrator<S>, const N: usize, const D: usize, const S: usize>(
     mut int: I,
-    sys: &mut Driven<F>,
-    y: &mut [f64; STATE],
-    dy: &mut [f64; STATE],
+    sys: &mut Driven<N, D, S>,
+    y: &mut [f64; S],
+    dy: &mut [f64; S],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
     for i in 0..n_out {
         let (t0, t1) = (output_time_s(i, rate_hz), output_time_s(i + 1, rate_hz));
-        int.advance(sys, t0, t1, y, dy)?;
+        int.advance(sys, t0, t1, y, dy).map_err(|e| sys.error(e))?;
         observer.observe(&sys.sample(t1, y));
     }
     Ok(int.stats())
 }
 
-/// `march_dense` in the AVX2 build where the CPU has it: the integrator's sums over the 34
+/// `march_dense` in the AVX2 build where the CPU has it: the integrator's sums over the
 /// states run 4 wide instead of 2. No FMA, so the results are bit-identical either way.
-fn march_dense_best<P: Pair, F: Formulation + ?Sized>(
-    int: Adaptive<P, STATE>,
-    sys: &mut Driven<F>,
-    y: [f64; STATE],
-    dy: [f64; STATE],
+fn march_dense_best<P: Pair, const N: usize, const D: usize, const S: usize>(
+    int: Adaptive<P, S>,
+    sys: &mut Driven<N, D, S>,
+    y: [f64; S],
+    dy: [f64; S],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
@@ -447,11 +487,11 @@ fn march_dense_best<P: Pair, F: Formulation + ?Sized>(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn march_dense_avx2<P: Pair, F: Formulation + ?Sized>(
-    int: Adaptive<P, STATE>,
-    sys: &mut Driven<F>,
-    y: [f64; STATE],
-    dy: [f64; STATE],
+unsafe fn march_dense_avx2<P: Pair, const N: usize, const D: usize, const S: usize>(
+    int: Adaptive<P, S>,
+    sys: &mut Driven<N, D, S>,
+    y: [f64; S],
+    dy: [f64; S],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
@@ -464,22 +504,24 @@ unsafe fn march_dense_avx2<P: Pair, F: Formulation + ?Sized>(
 /// sample that does not fall on a step end), so every output is the model's exact response to
 /// the interpolated state.
 #[inline(always)]
-fn march_dense<P: Pair, F: Formulation + ?Sized>(
-    mut int: Adaptive<P, STATE>,
-    sys: &mut Driven<F>,
-    mut y: [f64; STATE],
-    mut dy: [f64; STATE],
+fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize>(
+    mut int: Adaptive<P, S>,
+    sys: &mut Driven<N, D, S>,
+    mut y: [f64; S],
+    mut dy: [f64; S],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
     let t_stop = output_time_s(n_out, rate_hz);
-    let (mut y_out, mut dy_out) = ([0.0; STATE], [0.0; STATE]);
+    let (mut y_out, mut dy_out) = ([0.0; S], [0.0; S]);
     let mut sample_evaluations = 0;
     let mut t = 0.0;
     let mut next = 1;
     while next <= n_out {
-        let t_new = int.step(sys, t, t_stop, &mut y, &mut dy)?;
+        let t_new = int
+            .step(sys, t, t_stop, &mut y, &mut dy)
+            .map_err(|e| sys.error(e))?;
         // the system still holds its outputs at (t_new, y) from the step's last stage
         let mut holds_step_end = true;
         while next <= n_out {
@@ -490,7 +532,7 @@ fn march_dense<P: Pair, F: Formulation + ?Sized>(
             if t_out == t_new {
                 if !holds_step_end {
                     sys.rhs(t_out, &y, &mut dy_out)
-                        .map_err(SimulationError::from_system)?;
+                        .map_err(|e| sys.error(IntegrationError::System(e)))?;
                     sample_evaluations += 1;
                 }
                 observer.observe(&sys.sample(t_out, &y));
@@ -498,7 +540,7 @@ fn march_dense<P: Pair, F: Formulation + ?Sized>(
                 holds_step_end = false;
                 int.interpolate(t_out, &mut y_out);
                 sys.rhs(t_out, &y_out, &mut dy_out)
-                    .map_err(SimulationError::from_system)?;
+                    .map_err(|e| sys.error(IntegrationError::System(e)))?;
                 sample_evaluations += 1;
                 observer.observe(&sys.sample(t_out, &y_out));
             }
@@ -542,18 +584,14 @@ mod tests {
             .collect();
         let right: Vec<f64> = z.iter().map(|v| 0.7 * v).collect();
         let profile = Profile::new(0.05, z, right).unwrap();
+        const N: usize = 14;
+        const D: usize = 17;
+        const S: usize = 34;
         let run = |portable: bool| {
-            let mut sys = Driven {
-                model: &p.model,
-                road: Some((&profile, &p.path)),
-                speed_m_s: 10.0,
-                heights: [0.0; STATIONS],
-                qdd: [0.0; DOF],
-                stations: [StationState::default(); STATIONS],
-            };
-            let (y, mut dy) = ([0.0; STATE], [0.0; STATE]);
+            let mut sys = Driven::<N, D, S>::new(&p.model, Some((&profile, &p.path)), 10.0);
+            let (y, mut dy) = ([0.0; S], [0.0; S]);
             sys.rhs(0.0, &y, &mut dy).map_err(|_| ()).unwrap();
-            let int = Adaptive::<P, STATE>::new(AdaptiveParameters {
+            let int = Adaptive::<P, S>::new(AdaptiveParameters {
                 rtol: 1e-3,
                 atol: 1e-4,
                 ..AdaptiveParameters::default()

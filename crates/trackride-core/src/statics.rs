@@ -1,11 +1,12 @@
-//! Static equilibrium on flat ground (MODEL.md §5): the absolute balance of the hull (heave,
-//! pitch, roll) and the 14 arms. Each arm is solved by bisection for a given hull pose (its
-//! balance is monotone in γ over the travel), and the three hull balances by Newton's method
-//! with a finite-difference Jacobian on top.
+//! Static equilibrium on flat ground (MODEL.md §5, §9): the absolute balance of the hull
+//! (heave, pitch, roll) and the 2n arms. Each arm is solved by a bracketed root search for a
+//! given hull pose (its balance is monotone in γ over the travel), and the three hull balances
+//! by Newton's method with a finite-difference Jacobian on top. The spring units enter through
+//! their static law (`SpringLaw::static_torque_n_m`), whatever their kind.
 
 use crate::error::StaticError;
-use crate::hydrogas::GasState;
-use crate::vehicle::{STATIONS, Station, StationId, Vehicle};
+use crate::suspension::{GasState, SpringLaw};
+use crate::vehicle::{Station, StationId, Vehicle};
 
 /// One station at static equilibrium.
 #[derive(Clone, Debug, PartialEq)]
@@ -15,12 +16,16 @@ pub struct StaticStation {
     pub arm_angle_rad: f64,
     /// N: pad contact force, N.
     pub wheel_load_n: f64,
-    /// Gas state about which the ride law is written.
-    pub gas: GasState,
-    /// Gas pressure above atmospheric, Pa.
-    pub gas_gauge_pressure_pa: f64,
+    /// The spring unit's torque about the pivot, resisting bump, N m.
+    pub spring_torque_n_m: f64,
+    /// Gas state about which the ride law is written (hydro-gas units).
+    pub gas: Option<GasState>,
+    /// Gas pressure above atmospheric, Pa (hydro-gas units).
+    pub gas_gauge_pressure_pa: Option<f64>,
     /// Resting on the rebound stop (ρ < α): a valid "topped out" state.
     pub topped_out: bool,
+    /// The wheel carries no load at rest (N = 0): it hangs above the ground.
+    pub hanging: bool,
     /// Wheel-centre rise above full rebound, L (cos α - cos ρ), m (negative when topped out).
     pub wheel_rise_m: f64,
     /// Wheel-centre rise left before the bump stop, L (cos ρ - cos γ_bump), m.
@@ -36,9 +41,9 @@ pub struct StaticSolution {
     pub pitch_rad: f64,
     /// ϕ_s, rad, positive left side up.
     pub roll_rad: f64,
-    pub stations: [StaticStation; STATIONS],
-    /// Residuals of the 17 balances: 3 hull (N, N m, N m), 14 arms (N m).
-    pub residuals: [f64; 17],
+    pub stations: Vec<StaticStation>,
+    /// Residuals of the 3 + 2n balances: 3 hull (N, N m, N m), then the arms (N m).
+    pub residuals: Vec<f64>,
 }
 
 /// Pivot height above the touching level, h_k (MODEL.md §5).
@@ -50,20 +55,23 @@ fn pad_load(s: &Station, gamma: f64, h: f64) -> f64 {
     s.pad_stiffness_n_per_m * (s.arm_length_m * gamma.cos() - h).max(0.0)
 }
 
-/// Arm balance T_gas,static - τ_stop - (N - m g) L sin γ, N m (MODEL.md §5).
+/// Arm balance T_static - τ_stop - (N - m g) L sin γ, N m (MODEL.md §5, §9); infinite where
+/// the unit cannot go.
 fn arm_residual(v: &Vehicle, s: &Station, gamma: f64, h: f64) -> f64 {
     let n = pad_load(s, gamma, h);
-    s.unit.static_gas_torque_n_m(gamma)
-        - s.unit.stop_torque_n_m(gamma)
+    let Some(t) = s.spring.static_torque_n_m(gamma) else {
+        return f64::INFINITY;
+    };
+    t - s.stops.torque_n_m(gamma)
         - (n - s.unsprung_mass_kg * v.gravity_m_s2) * s.arm_length_m * gamma.sin()
 }
 
-/// Arm angle in balance for pivot height h, by bisection over the whole travel.
+/// Arm angle in balance for pivot height h, by a bracketed search over the whole travel.
 fn solve_arm(v: &Vehicle, s: &Station, h: f64) -> Result<f64, StaticError> {
-    let u = &s.unit;
-    let lo = (u.rebound_angle_rad - 0.3).max(1e-3);
-    let hi = u
-        .exhaust_angle_rad()
+    let lo = (s.stops.rebound_angle_rad - 0.3).max(1e-3);
+    let hi = s
+        .spring
+        .travel_limit_rad()
         .map(|g| g - 1e-9)
         .unwrap_or(std::f64::consts::PI - 1e-6)
         .min(std::f64::consts::PI - 1e-6);
@@ -142,14 +150,14 @@ fn increasing_root(
 }
 
 /// Hull residuals [ΣN - W, pitch moment, roll moment] and the arm angles for a pose.
-fn hull_residuals(v: &Vehicle, pose: [f64; 3]) -> Result<([f64; 3], [f64; STATIONS]), StaticError> {
+fn hull_residuals(v: &Vehicle, pose: [f64; 3]) -> Result<([f64; 3], Vec<f64>), StaticError> {
     let g = v.gravity_m_s2;
     let mut r = [-v.weight_n(), 0.0, 0.0];
-    let mut gammas = [0.0; STATIONS];
-    for (k, s) in v.stations.iter().enumerate() {
+    let mut gammas = Vec::with_capacity(v.stations.len());
+    for s in &v.stations {
         let h = pivot_height(v, s, pose[0], pose[1], pose[2]);
         let gamma = solve_arm(v, s, h)?;
-        gammas[k] = gamma;
+        gammas.push(gamma);
         let n = pad_load(s, gamma, h);
         let net = n - s.unsprung_mass_kg * g;
         r[0] += n;
@@ -236,45 +244,57 @@ pub fn solve(v: &Vehicle) -> Result<StaticSolution, StaticError> {
         }
     }
 
-    let mut residuals = [0.0; 17];
-    residuals[..3].copy_from_slice(&r);
-    let mut stations = Vec::with_capacity(STATIONS);
+    let mut residuals = Vec::with_capacity(3 + v.stations.len());
+    residuals.extend_from_slice(&r);
+    let mut stations = Vec::with_capacity(v.stations.len());
     for (k, s) in v.stations.iter().enumerate() {
         let gamma = gammas[k];
-        let u = &s.unit;
-        if gamma > u.bump_angle_rad {
+        let stops = &s.stops;
+        if stops.on_bump(gamma) {
+            let remedy = match s.spring.kind() {
+                "hydro-gas" => "the charging pressure is too low for the load",
+                _ => "the bar is too soft for the load (raise bar_rate_n_m_per_rad or lower bar_free_angle_deg)",
+            };
             return Err(StaticError::Station {
                 station: s.id.to_string(),
                 cause: format!(
-                    "the arm rests on its bump stop at {:.1}° (γ_bump = {:.1}°): the charging pressure is too low for the load",
+                    "the arm rests on its bump stop at {:.1}° (γ_bump = {:.1}°): {remedy}",
                     gamma.to_degrees(),
-                    u.bump_angle_rad.to_degrees()
+                    stops.bump_angle_rad.to_degrees()
                 ),
             });
         }
         let h = pivot_height(v, s, pose[0], pose[1], pose[2]);
-        residuals[3 + k] = arm_residual(v, s, gamma, h);
-        let p = u.static_pressure_pa(gamma);
+        residuals.push(arm_residual(v, s, gamma, h));
+        let gas = s.spring.as_hydro_gas().map(|u| u.static_state(gamma));
+        let gauge = s
+            .spring
+            .as_hydro_gas()
+            .zip(gas)
+            .map(|(u, g)| g.pressure_pa - u.atmospheric_pressure_pa);
         let l = s.arm_length_m;
+        let wheel_load_n = pad_load(s, gamma, h);
         stations.push(StaticStation {
             id: s.id,
             arm_angle_rad: gamma,
-            wheel_load_n: pad_load(s, gamma, h),
-            gas: GasState {
-                pressure_pa: p,
-                volume_m3: u.gas_volume_at(gamma),
-            },
-            gas_gauge_pressure_pa: p - u.atmospheric_pressure_pa,
-            topped_out: gamma < u.rebound_angle_rad,
-            wheel_rise_m: l * (u.rebound_angle_rad.cos() - gamma.cos()),
-            bump_travel_m: l * (gamma.cos() - u.bump_angle_rad.cos()),
+            wheel_load_n,
+            spring_torque_n_m: s
+                .spring
+                .static_torque_n_m(gamma)
+                .expect("the arm balance lies inside the unit's travel"),
+            gas,
+            gas_gauge_pressure_pa: gauge,
+            topped_out: stops.on_rebound(gamma),
+            hanging: wheel_load_n == 0.0,
+            wheel_rise_m: l * (stops.rebound_angle_rad.cos() - gamma.cos()),
+            bump_travel_m: l * (gamma.cos() - stops.bump_angle_rad.cos()),
         });
     }
     Ok(StaticSolution {
         heave_m: pose[0],
         pitch_rad: pose[1],
         roll_rad: pose[2],
-        stations: stations.try_into().expect("14 stations"),
+        stations,
         residuals,
     })
 }
@@ -360,7 +380,7 @@ mod tests {
     fn higher_charging_pressure_lowers_the_arms() {
         let a = solve(&VehicleSpec::default().validate().unwrap()).unwrap();
         let b = solve(&VehicleSpec::paper(CASE_B_PRESSURES_BAR).validate().unwrap()).unwrap();
-        for k in 0..STATIONS {
+        for k in 0..a.stations.len() {
             assert!(b.stations[k].arm_angle_rad < a.stations[k].arm_angle_rad);
         }
         assert!(b.heave_m > a.heave_m);
@@ -369,7 +389,7 @@ mod tests {
     #[test]
     fn very_high_pressure_tops_out_and_is_reported() {
         let mut spec = VehicleSpec::default();
-        spec.suspension.charging_pressure_bar = PerStation::uniform(200.0);
+        spec.suspension.charging_pressure_bar = Some(PerStation::uniform(200.0));
         let v = spec.validate().unwrap();
         let sol = solve(&v).unwrap();
         check_residuals(&v, &sol);
@@ -379,7 +399,7 @@ mod tests {
     #[test]
     fn too_low_pressure_names_the_station() {
         let mut spec = VehicleSpec::default();
-        spec.suspension.charging_pressure_bar = PerStation::uniform(15.0);
+        spec.suspension.charging_pressure_bar = Some(PerStation::uniform(15.0));
         let v = spec.validate().unwrap();
         let e = solve(&v).unwrap_err();
         let StaticError::Station { station, cause } = &e else {

@@ -1,9 +1,8 @@
 //! Run statistics (the paper's Table 2 and contact counts), accumulated online from output
 //! samples after the fade-in, so memory stays flat however long the run.
 
-use crate::eom::DOF;
 use crate::simulate::{Observer, Sample};
-use crate::vehicle::{STATIONS, StationId};
+use crate::vehicle::Layout;
 use serde::Serialize;
 
 /// Peak (max |x|) and RMS of a channel.
@@ -47,9 +46,12 @@ impl Contact {
     }
 }
 
-/// Contacts at one station over the statistics window.
+/// Contacts and damper work at one station over the statistics window.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct StationContacts {
+    /// The station's name ("L1").
+    pub id: String,
+    /// The same name (kept for scripts that read it).
     pub station: String,
     pub rebound_stop_count: u64,
     pub rebound_stop_share: f64,
@@ -58,6 +60,8 @@ pub struct StationContacts {
     pub lift_off_count: u64,
     pub lift_off_share: f64,
     pub peak_contact_force_n: f64,
+    /// Mean power the station's damper dissipates, W.
+    pub damper_power_mean_w: f64,
 }
 
 /// Statistics of one run. Accelerations of the driver in g (the vehicle's g), pitch and roll
@@ -76,6 +80,10 @@ pub struct Summary {
     pub driver_displacement_rms_m: f64,
     pub pitch_rms_rad: f64,
     pub roll_rms_rad: f64,
+    /// Mean power all dampers dissipate together, W.
+    pub damper_power_mean_w: f64,
+    /// Peak of the dampers' total power, W.
+    pub damper_power_peak_w: f64,
     /// Statistics cover [statistics_from_s, duration_s].
     pub statistics_from_s: f64,
     pub duration_s: f64,
@@ -99,17 +107,23 @@ pub struct SummaryBuilder {
     pitch: PeakRms,
     roll: PeakRms,
     driver_disp: PeakRms,
-    rebound: [Contact; STATIONS],
-    bump: [Contact; STATIONS],
-    lift: [Contact; STATIONS],
-    peak_force: [f64; STATIONS],
+    layout: Layout,
+    rebound: Vec<Contact>,
+    bump: Vec<Contact>,
+    lift: Vec<Contact>,
+    peak_force: Vec<f64>,
+    damper_energy: Vec<f64>,
+    damper_total: PeakRms,
+    damper_sum: f64,
     keep_history: bool,
     driver_acc_m_s2: Vec<f64>,
 }
 
 impl SummaryBuilder {
-    /// `from_s`: start of the statistics window (the end of the fade-in); `g` for reporting in g.
-    pub fn new(from_s: f64, g: f64) -> Self {
+    /// `from_s`: start of the statistics window (the end of the fade-in); `g` for reporting in
+    /// g; the vehicle's stations.
+    pub fn new(from_s: f64, g: f64, layout: Layout) -> Self {
+        let n = layout.count();
         SummaryBuilder {
             from_s,
             g,
@@ -123,10 +137,14 @@ impl SummaryBuilder {
             pitch: PeakRms::default(),
             roll: PeakRms::default(),
             driver_disp: PeakRms::default(),
-            rebound: [Contact::default(); STATIONS],
-            bump: [Contact::default(); STATIONS],
-            lift: [Contact::default(); STATIONS],
-            peak_force: [0.0; STATIONS],
+            layout,
+            rebound: vec![Contact::default(); n],
+            bump: vec![Contact::default(); n],
+            lift: vec![Contact::default(); n],
+            peak_force: vec![0.0; n],
+            damper_energy: vec![0.0; n],
+            damper_total: PeakRms::default(),
+            damper_sum: 0.0,
             keep_history: true,
             driver_acc_m_s2: Vec::new(),
         }
@@ -147,10 +165,10 @@ impl SummaryBuilder {
 
     /// As `new`, without keeping the driver's acceleration history: constant memory however
     /// long the run (for sweeps that need only the statistics).
-    pub fn statistics_only(from_s: f64, g: f64) -> Self {
+    pub fn statistics_only(from_s: f64, g: f64, layout: Layout) -> Self {
         SummaryBuilder {
             keep_history: false,
-            ..SummaryBuilder::new(from_s, g)
+            ..SummaryBuilder::new(from_s, g, layout)
         }
     }
 
@@ -166,6 +184,7 @@ impl SummaryBuilder {
 
     pub fn finish(&self) -> Summary {
         let n = self.n;
+        let mean = |sum: f64| if n == 0 { 0.0 } else { sum / n as f64 };
         let share = |c: &Contact| {
             if n == 0 {
                 0.0
@@ -186,12 +205,15 @@ impl SummaryBuilder {
             driver_displacement_rms_m: self.driver_disp.rms(n),
             pitch_rms_rad: self.pitch.rms(n),
             roll_rms_rad: self.roll.rms(n),
+            damper_power_mean_w: mean(self.damper_sum),
+            damper_power_peak_w: self.damper_total.peak,
             statistics_from_s: self.from_s,
             duration_s: self.last_t,
             samples: n,
-            stations: (0..STATIONS)
+            stations: (0..self.layout.count())
                 .map(|k| StationContacts {
-                    station: StationId::from_index(k).to_string(),
+                    id: self.layout.id(k).to_string(),
+                    station: self.layout.id(k).to_string(),
                     rebound_stop_count: self.rebound[k].count,
                     rebound_stop_share: share(&self.rebound[k]),
                     bump_stop_count: self.bump[k].count,
@@ -199,6 +221,7 @@ impl SummaryBuilder {
                     lift_off_count: self.lift[k].count,
                     lift_off_share: share(&self.lift[k]),
                     peak_contact_force_n: self.peak_force[k],
+                    damper_power_mean_w: mean(self.damper_energy[k]),
                 })
                 .collect(),
         }
@@ -224,57 +247,66 @@ impl Observer for SummaryBuilder {
         self.pitch.add(q[1]);
         self.roll.add(q[2]);
         self.driver_disp.add(s.driver_disp_m);
+        let mut power = 0.0;
         for (k, st) in s.stations.iter().enumerate() {
             self.rebound[k].add(st.on_rebound_stop);
             self.bump[k].add(st.on_bump_stop);
             self.lift[k].add(st.lifted_off);
             self.peak_force[k] = self.peak_force[k].max(st.contact_force_n);
+            self.damper_energy[k] += st.damper_power_w;
+            power += st.damper_power_w;
         }
+        self.damper_total.add(power);
+        self.damper_sum += power;
     }
 }
 
-/// Keeps every sample of the main channels in memory (for plots and library users).
+/// Keeps every sample of the main channels in memory (for plots and library users); per
+/// station values in station order, one `Vec` per sample.
 #[derive(Clone, Debug, Default)]
 pub struct Recorder {
     pub t_s: Vec<f64>,
     /// [q, q̇] per sample.
-    pub state: Vec<[f64; 2 * DOF]>,
-    pub accelerations: Vec<[f64; DOF]>,
+    pub state: Vec<Vec<f64>>,
+    pub accelerations: Vec<Vec<f64>>,
     pub driver_acc_m_s2: Vec<f64>,
-    pub arm_angle_rad: Vec<[f64; STATIONS]>,
-    pub contact_force_n: Vec<[f64; STATIONS]>,
-    pub gas_gauge_pressure_pa: Vec<[f64; STATIONS]>,
-    pub road_m: Vec<[f64; STATIONS]>,
+    pub arm_angle_rad: Vec<Vec<f64>>,
+    pub contact_force_n: Vec<Vec<f64>>,
+    pub gas_gauge_pressure_pa: Vec<Vec<f64>>,
+    pub spring_torque_n_m: Vec<Vec<f64>>,
+    pub damper_power_w: Vec<Vec<f64>>,
+    pub road_m: Vec<Vec<f64>>,
 }
 
 impl Observer for Recorder {
     fn observe(&mut self, s: &Sample<'_>) {
+        let each = |f: fn(&crate::eom::StationState) -> f64| s.stations.iter().map(f).collect();
         self.t_s.push(s.t_s);
-        self.state.push(*s.state);
-        self.accelerations.push(*s.accelerations);
+        self.state.push(s.state.to_vec());
+        self.accelerations.push(s.accelerations.to_vec());
         self.driver_acc_m_s2.push(s.driver_acc_m_s2);
-        self.arm_angle_rad
-            .push(std::array::from_fn(|k| s.stations[k].arm_angle_rad));
-        self.contact_force_n
-            .push(std::array::from_fn(|k| s.stations[k].contact_force_n));
+        self.arm_angle_rad.push(each(|st| st.arm_angle_rad));
+        self.contact_force_n.push(each(|st| st.contact_force_n));
         self.gas_gauge_pressure_pa
-            .push(std::array::from_fn(|k| s.stations[k].gas_gauge_pressure_pa));
-        self.road_m.push(*s.road_m);
+            .push(each(|st| st.gas_gauge_pressure_pa));
+        self.spring_torque_n_m.push(each(|st| st.spring_torque_n_m));
+        self.damper_power_w.push(each(|st| st.damper_power_w));
+        self.road_m.push(s.road_m.to_vec());
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::eom::{STATE, StationState};
+    use crate::eom::StationState;
 
     fn feed(b: &mut SummaryBuilder) {
-        let stations = [StationState::default(); STATIONS];
-        let road = [0.0; STATIONS];
+        let stations = [StationState::default(); 14];
+        let road = [0.0; 14];
         for i in 0..1000 {
             let t = i as f64 / 100.0;
-            let state: [f64; STATE] = std::array::from_fn(|j| (t + j as f64).sin());
-            let acc: [f64; DOF] = std::array::from_fn(|j| (2.0 * t + j as f64).cos());
+            let state: [f64; 34] = std::array::from_fn(|j| (t + j as f64).sin());
+            let acc: [f64; 17] = std::array::from_fn(|j| (2.0 * t + j as f64).cos());
             let a_d = 9.81 * (3.0 * t).sin();
             b.observe(&Sample {
                 t_s: t,
@@ -291,7 +323,7 @@ mod tests {
 
     #[test]
     fn kept_samples_is_the_length_of_the_driver_record() {
-        let mut b = SummaryBuilder::new(2.0, 9.81);
+        let mut b = SummaryBuilder::new(2.0, 9.81, Layout::PAPER);
         feed(&mut b);
         assert_eq!(crate::simulate::output_samples(9.99, 100.0), 1000);
         assert_eq!(b.kept_samples(9.99, 100.0), b.driver_acc_m_s2().len());
@@ -301,8 +333,8 @@ mod tests {
     #[test]
     fn statistics_only_gives_the_same_summary_without_the_history() {
         let (mut full, mut lean) = (
-            SummaryBuilder::new(2.0, 9.81),
-            SummaryBuilder::statistics_only(2.0, 9.81),
+            SummaryBuilder::new(2.0, 9.81, Layout::PAPER),
+            SummaryBuilder::statistics_only(2.0, 9.81, Layout::PAPER),
         );
         feed(&mut full);
         feed(&mut lean);

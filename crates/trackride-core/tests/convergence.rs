@@ -11,7 +11,7 @@
 
 mod common;
 use common::*;
-use trackride_core::scenario::IntegratorChoice;
+use trackride_core::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
 
 fn assert_close(coarse: &trackride_core::Summary, fine: &trackride_core::Summary, what: &str) {

@@ -5,15 +5,19 @@
 mod common;
 use common::*;
 use nalgebra::{Complex, DMatrix};
-use trackride_core::eom::{DOF, STATE, StationState};
-use trackride_core::vehicle::{STATIONS, VehicleSpec};
-use trackride_core::{Observer, Sample};
+use trackride_core::vehicle::VehicleSpec;
+use trackride_core::{Excitation, IntegratorChoice, Observer, Sample, StationState};
+
+/// The paper tank: 14 stations, 17 degrees of freedom, 34 states.
+const STATIONS: usize = 14;
+const DOF: usize = 17;
+const STATE: usize = 34;
 
 fn rhs(p: &trackride_core::Prepared, y: &[f64; STATE]) -> [f64; STATE] {
     let mut qdd = [0.0; DOF];
     let mut out = [StationState::default(); STATIONS];
     p.model
-        .accelerations(y, &[0.0; STATIONS], &mut qdd, &mut out)
+        .accelerations(y, &Excitation::road(&[0.0; STATIONS]), &mut qdd, &mut out)
         .unwrap();
     let mut dy = [0.0; STATE];
     dy[..DOF].copy_from_slice(&y[DOF..]);
@@ -109,7 +113,7 @@ fn bounce_release_rings_at_the_linearised_bounce_mode() {
     );
 }
 
-/// Run from a given state (the library runs from static; here we integrate directly).
+/// Free motion from a given state on flat ground, RK4 at 1 ms, sampled at 500 Hz.
 fn run_from(
     p: &trackride_core::Prepared,
     _road: &trackride_terrain::Profile,
@@ -117,23 +121,7 @@ fn run_from(
     t_end: f64,
     obs: &mut Bounce,
 ) {
-    use trackride_core::integrate::{Integrator, OdeSystem, Rk4};
-    struct Free<'a>(&'a trackride_core::Prepared);
-    impl OdeSystem<STATE> for Free<'_> {
-        type Error = ();
-        fn rhs(&mut self, _t: f64, y: &[f64; STATE], dy: &mut [f64; STATE]) -> Result<(), ()> {
-            *dy = rhs(self.0, y);
-            Ok(())
-        }
-    }
-    let mut sys = Free(p);
-    let mut y = y0;
-    let mut dy = rhs(p, &y);
-    let mut int = Rk4::new(0.001);
-    let n = (t_end * 500.0) as usize;
-    for i in 0..n {
-        let (t0, t1) = (i as f64 / 500.0, (i + 1) as f64 / 500.0);
-        int.advance(&mut sys, t0, t1, &mut y, &mut dy).unwrap();
-        obs.0.push((t1, y[0]));
-    }
+    let rk4 = IntegratorChoice::Rk4 { step_s: 0.001 };
+    trackride_core::simulate::free_motion(&p.model, &y0, t_end, 500.0, rk4, obs).unwrap();
+    obs.0.remove(0); // the sample at t = 0
 }

@@ -11,7 +11,7 @@ fn stays_at_rest_on_flat_ground_for_10_s() {
     let road = terrain("kind = \"flat\"\n", 200.0);
     for integrator in [
         dopri(1e-6),
-        trackride_core::scenario::IntegratorChoice::Rk4 { step_s: 0.002 },
+        trackride_core::IntegratorChoice::Rk4 { step_s: 0.002 },
     ] {
         let (_, rec) = run(&p, &road, &params(10.0, integrator));
         assert_eq!(rec.t_s.len(), 5001);

@@ -1,30 +1,34 @@
-//! The benchmark baseline (issue 6): the same equations of motion (MODEL.md §4, paper eqs.
-//! 1-17) assembled as the full 17×17 system `A q̈ = f` in heap-allocated matrices on every
-//! call and solved by a general dense LU with partial pivoting, with the standard library's
-//! elementary functions. Not for production use: it exists to measure what the arrow solve,
-//! the precomputed tables and the inlined elementary functions buy.
+//! The generic evaluation, and the benchmark's baseline: the same equations of motion
+//! (MODEL.md §4, §9, §11; paper eqs. 1-17) with every force from the law objects of
+//! `suspension` (`RideLaw`, `DamperLaw`, `Stops`), assembled as the full (3 + 2n)² system
+//! `A q̈ = f` in heap-allocated matrices on every call and solved by a general dense LU with
+//! partial pivoting, with the standard library's elementary functions. It defines what the
+//! fast evaluation computes (the tests hold the two together) and measures what the arrow
+//! solve, the coefficient tables and the inlined elementary functions buy.
 
-use super::{DOF, GasExhausted, Model, STATE, StationState};
-use crate::hydrogas::Kinematics;
-use crate::vehicle::STATIONS;
+use super::{Excitation, GasExhausted, Model, StationState};
+use crate::suspension::{DamperLaw, RideLaw};
 
-/// q̈ of `Model::accelerations`, computed the naive way.
+/// q̈ of `Model::accelerations`, computed the generic way.
 pub fn accelerations(
     model: &Model,
-    y: &[f64; STATE],
-    road_m: &[f64; STATIONS],
-    qdd: &mut [f64; DOF],
-    out: &mut [StationState; STATIONS],
+    y: &[f64],
+    input: &Excitation,
+    qdd: &mut [f64],
+    out: &mut [StationState],
 ) -> Result<(), GasExhausted> {
+    let dof = model.layout.dof();
     let (x, th, ph) = (y[0], y[1], y[2]);
-    let thd = y[DOF + 1];
-    let mut a = vec![vec![0.0; DOF]; DOF];
-    let mut rhs = vec![0.0; DOF];
+    let thd = y[dof + 1];
+    let mut a = vec![vec![0.0; dof]; dof];
+    let mut rhs = vec![0.0; dof];
     a[0][0] = model.hull_mass_kg;
     a[1][1] = model.pitch_inertia;
     a[2][2] = model.roll_inertia;
-    for (k, c) in model.stations.iter().enumerate() {
-        let (psi, psid) = (y[3 + k], y[DOF + 3 + k]);
+    // forward acceleration: + M_tot h_cg a_x in the pitch balance (MODEL.md §11)
+    rhs[1] -= model.pitch_load_kg_m * input.longitudinal_acc_m_s2;
+    for (k, (c, law)) in model.stations.iter().zip(&model.laws).enumerate() {
+        let (psi, psid) = (y[3 + k], y[dof + 3 + k]);
         let gamma = c.rho + psi;
         let (s, cc) = (c.arm_m * gamma.sin(), c.arm_m * gamma.cos());
         let (d, b, m) = (c.ahead_m - s, c.lateral_m, c.mass_kg);
@@ -34,35 +38,16 @@ pub fn accelerations(
         let a0 = xw0 + cc * psid * psid;
         let e = cc * th + s;
         let l_psi = cc + c.below_m;
-        let f_raw = c.pad_n_per_m * (x - d * th + b * ph + c.arm_cos_rho_m - cc - road_m[k]);
+        let f_raw =
+            c.pad_n_per_m * (x - d * th + b * ph + c.arm_cos_rho_m - cc - input.road_m[k]);
         let lifted = model.lift_off && f_raw > c.static_load_n;
         let f = if lifted { c.static_load_n } else { f_raw };
-        let (stroke, arm_r) = match c.kinematics {
-            Kinematics::Lever => (
-                c.lever_m * (c.cos_alpha - gamma.cos()),
-                c.lever_m * gamma.sin(),
-            ),
-            Kinematics::ConstantArm => (c.lever_m * (gamma - c.alpha), c.lever_m),
-        };
-        let vol = c.gas_volume_m3 - c.area_m2 * stroke.max(0.0);
-        if vol <= 0.0 {
-            return Err(GasExhausted {
-                station: k,
-                arm_angle_rad: gamma,
-            });
-        }
-        let p = c.gas.pressure_pa * (c.gas.volume_m3 / vol).powf(c.n_ride);
-        let torque_stop = if gamma < c.alpha {
-            c.stop_n_m_per_rad * (c.alpha - gamma)
-        } else if gamma > c.bump {
-            -c.stop_n_m_per_rad * (gamma - c.bump)
-        } else {
-            0.0
-        };
-        let q_k = (p - c.p_atm_pa) * c.area_m2 * arm_r - c.static_net_load_n * s
-            + c.damping_n_s_per_m * arm_r * arm_r * psid
-            - torque_stop
-            + f * s;
+        let spring = law.spring.torque_n_m(gamma).ok_or(GasExhausted {
+            station: k,
+            arm_angle_rad: gamma,
+        })?;
+        let damper = law.damper.torque_n_m(gamma, psid);
+        let q_k = spring - c.static_net_load_n * s + damper - law.stops.torque_n_m(gamma) + f * s;
         let j = 3 + k;
         // bounce: M Ẍ + Σ (m a_k + F_k) = 0
         a[0][0] += m;
@@ -91,9 +76,11 @@ pub fn accelerations(
         out[k] = StationState {
             arm_angle_rad: gamma,
             contact_force_n: c.static_load_n - f,
-            gas_gauge_pressure_pa: p - c.p_atm_pa,
-            on_rebound_stop: gamma < c.alpha,
-            on_bump_stop: gamma > c.bump,
+            gas_gauge_pressure_pa: law.spring.gauge_pressure_pa(gamma).unwrap_or(0.0),
+            spring_torque_n_m: spring,
+            damper_power_w: law.damper.power_w(gamma, psid),
+            on_rebound_stop: law.stops.on_rebound(gamma),
+            on_bump_stop: law.stops.on_bump(gamma),
             lifted_off: lifted,
         };
     }
@@ -131,41 +118,6 @@ fn lu_solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::statics;
-    use crate::vehicle::VehicleSpec;
-
-    #[test]
-    fn naive_and_arrow_solves_agree() {
-        let v = VehicleSpec::default().validate().unwrap();
-        let m = Model::new(&v, &statics::solve(&v).unwrap());
-        let mut y = [0.0; STATE];
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi = 0.02 * ((i as f64) * 2.3).cos();
-        }
-        let road: [f64; STATIONS] = std::array::from_fn(|k| 0.03 * (k as f64 * 0.7).sin());
-        let (mut q1, mut q2) = ([0.0; DOF], [0.0; DOF]);
-        let (mut o1, mut o2) = (
-            [StationState::default(); STATIONS],
-            [StationState::default(); STATIONS],
-        );
-        m.accelerations(&y, &road, &mut q1, &mut o1).unwrap();
-        accelerations(&m, &y, &road, &mut q2, &mut o2).unwrap();
-        let scale = q1.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        for i in 0..DOF {
-            assert!(
-                (q1[i] - q2[i]).abs() < 1e-10 * scale,
-                "q̈[{i}]: {} vs {}",
-                q1[i],
-                q2[i]
-            );
-        }
-        for k in 0..STATIONS {
-            assert!(
-                (o1[k].gas_gauge_pressure_pa / o2[k].gas_gauge_pressure_pa - 1.0).abs() < 1e-12
-            );
-            assert_eq!(o1[k].lifted_off, o2[k].lifted_off);
-        }
-    }
 
     #[test]
     fn lu_solves_a_system_that_needs_pivoting() {

@@ -109,7 +109,7 @@ pub struct Adaptive<P: Pair, const N: usize> {
     err_prev: f64,
     rejected_last: bool,
     /// `OdeSystem::regime` at the start of the next step (None before the first `step`).
-    regime: Option<u64>,
+    regime: Option<u128>,
     stats: IntegratorStats,
     /// Stages k2..k7 of the last attempt (k7 = f(t_new, y_new)).
     k: [[f64; N]; 6],

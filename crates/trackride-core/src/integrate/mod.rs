@@ -33,13 +33,59 @@ impl AdaptiveMethod {
     }
 }
 
+/// The integrator of a run, with validated settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum IntegratorChoice {
+    Rk4 {
+        step_s: f64,
+    },
+    /// One of the adaptive 5(4) pairs: both take the same settings.
+    Adaptive {
+        method: AdaptiveMethod,
+        parameters: AdaptiveParameters,
+    },
+}
+
+impl IntegratorChoice {
+    /// Dormand–Prince with these settings (the reference runs and the fixed-setting studies).
+    pub fn dopri5(parameters: AdaptiveParameters) -> Self {
+        IntegratorChoice::Adaptive {
+            method: AdaptiveMethod::Dopri5,
+            parameters,
+        }
+    }
+
+    /// The integrator a run takes unless told otherwise (the scenario files' default):
+    /// Dormand–Prince at rtol 1e-3, atol 1e-4 (state units), steps of at most 10 ms. MATLAB's
+    /// `ode45` also defaults to rtol 1e-3; against a converged reference (Dopri5 at 1e-9,
+    /// docs/PERFORMANCE.md) it is within 0.11 % on every Table-2 RMS value of the calibrated
+    /// case A over 100 s.
+    pub fn run_default() -> Self {
+        IntegratorChoice::dopri5(AdaptiveParameters {
+            rtol: 1e-3,
+            atol: 1e-4,
+            max_step_s: 0.01,
+            min_step_s: 1e-12,
+            event_step_s: f64::INFINITY,
+        })
+    }
+
+    /// The method's name in scenario files and reports ("rk4", "dopri5", "tsit5").
+    pub fn name(&self) -> &'static str {
+        match self {
+            IntegratorChoice::Rk4 { .. } => "rk4",
+            IntegratorChoice::Adaptive { method, .. } => method.name(),
+        }
+    }
+}
+
 /// A first-order system. `rhs` writes f(t, y) into `dy`.
 pub trait OdeSystem<const N: usize> {
     type Error;
     fn rhs(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), Self::Error>;
     /// The non-smooth regime found by the last `rhs` call (e.g. which contacts are made), as
     /// bits: `f` is smooth while it stays the same. Systems without switches keep the default.
-    fn regime(&self) -> u64 {
+    fn regime(&self) -> u128 {
         0
     }
 }

@@ -3,9 +3,8 @@
 #![allow(dead_code)]
 
 use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
-use trackride_core::scenario::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
-use trackride_core::{Prepared, Recorder, RunParameters, Summary};
+use trackride_core::{IntegratorChoice, Prepared, Recorder, RunParameters, Summary};
 use trackride_terrain::{Profile, TerrainSpec};
 
 pub const SPEED_M_S: f64 = 35.0 / 3.6;
@@ -37,11 +36,9 @@ pub fn params(duration_s: f64, integrator: IntegratorChoice) -> RunParameters {
     }
 }
 
-/// The scenario files' default integrator.
+/// The default integrator of a run (the scenario files').
 pub fn default_integrator() -> IntegratorChoice {
-    trackride_core::scenario::IntegratorSpec::default()
-        .validate()
-        .expect("the default integrator settings are valid")
+    IntegratorChoice::run_default()
 }
 
 /// The same adaptive method with both tolerances tenfold tighter than `i`'s; RK4 at half

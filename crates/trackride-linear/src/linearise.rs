@@ -1,13 +1,11 @@
-//! Linearisation about static equilibrium by central finite differences of the 34-state
+//! Linearisation about static equilibrium by central finite differences of the 2 (3 + 2n)-state
 //! right-hand side: ẏ ≈ A y + B z_road, a_driver ≈ c·y + d·z_road. The Jacobian is taken
 //! with two steps (h and 10 h) and their agreement reported: with truncation error O(h²)
 //! and round-off O(ε/h), a converged derivative changes by far less than its size.
 
-use crate::error::{ValidateError, positive};
-use crate::formulation::Formulation;
+use crate::error::{LinearError, positive};
 use nalgebra::{DMatrix, DVector};
-use trackride_core::eom::{DOF, STATE, StationState};
-use trackride_core::vehicle::{STATIONS, StationId};
+use trackride_core::{Excitation, Formulation, StationState};
 
 /// Numerical settings of the linearisation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,13 +25,13 @@ impl Default for LinearisationParameters {
 /// The linear model about static equilibrium.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Linearisation {
-    /// A = ∂ẏ/∂y, 34×34: [[0, I], [∂q̈/∂q, ∂q̈/∂q̇]].
+    /// A = ∂ẏ/∂y, 2 (3 + 2n) square: [[0, I], [∂q̈/∂q, ∂q̈/∂q̇]].
     pub state_matrix: DMatrix<f64>,
-    /// B = ∂ẏ/∂z_road, 34×14.
+    /// B = ∂ẏ/∂z_road, 2 (3 + 2n) × 2n.
     pub input_matrix: DMatrix<f64>,
-    /// ∂a_driver/∂y, 34.
+    /// ∂a_driver/∂y.
     pub driver_state: DVector<f64>,
-    /// ∂a_driver/∂z_road, 14.
+    /// ∂a_driver/∂z_road, 2n.
     pub driver_input: DVector<f64>,
     pub step: f64,
     /// max |J(h) - J(10 h)| / max |J(h)| over both matrices: the convergence check.
@@ -41,48 +39,60 @@ pub struct Linearisation {
 }
 
 impl Linearisation {
-    /// ∂q̈/∂q, 17×17 (minus the mass-normalised stiffness, M⁻¹K = -this).
+    /// Degrees of freedom, 3 + 2n.
+    pub fn dof(&self) -> usize {
+        self.state_matrix.nrows() / 2
+    }
+
+    /// ∂q̈/∂q, (3 + 2n) square (minus the mass-normalised stiffness, M⁻¹K = -this).
     pub fn stiffness_block(&self) -> DMatrix<f64> {
-        self.state_matrix.view((DOF, 0), (DOF, DOF)).into_owned()
+        let dof = self.dof();
+        self.state_matrix.view((dof, 0), (dof, dof)).into_owned()
     }
 }
 
 /// The derivative of (q̈, a_d) at the static state: one column per perturbed input.
-fn jacobians<F: Formulation>(f: &F, h: f64) -> Result<(DMatrix<f64>, DMatrix<f64>), ValidateError> {
-    let eval =
-        |y: &[f64; STATE], road: &[f64; STATIONS]| -> Result<[f64; DOF + 1], ValidateError> {
-            let mut qdd = [0.0; DOF];
-            let mut out = [StationState::default(); STATIONS];
-            f.accelerations(y, road, &mut qdd, &mut out).map_err(|e| {
-                ValidateError::Linearisation(format!(
+fn jacobians(
+    f: &dyn Formulation,
+    h: f64,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), LinearError> {
+    let layout = f.layout();
+    let (n, dof) = (layout.count(), layout.dof());
+    let state = 2 * dof;
+    let eval = |y: &[f64], road: &[f64]| -> Result<Vec<f64>, LinearError> {
+        let mut qdd = vec![0.0; dof];
+        let mut out = vec![StationState::default(); n];
+        f.accelerations(y, &Excitation::road(road), &mut qdd, &mut out)
+            .map_err(|e| {
+                LinearError::Linearisation(format!(
                     "the gas of station {} is exhausted at {:.1}°",
-                    StationId::from_index(e.station),
+                    layout.id(e.station),
                     e.arm_angle_rad.to_degrees()
                 ))
             })?;
-            let mut r = [0.0; DOF + 1];
-            r[..DOF].copy_from_slice(&qdd);
-            r[DOF] = f.driver_acceleration(y, &qdd);
-            Ok(r)
-        };
-    let mut ds = DMatrix::zeros(DOF + 1, STATE);
-    let mut di = DMatrix::zeros(DOF + 1, STATIONS);
-    let road0 = [0.0; STATIONS];
-    for j in 0..STATE {
-        let (mut yp, mut ym) = ([0.0; STATE], [0.0; STATE]);
+        let a_d = f.driver_acceleration(y, &qdd);
+        qdd.push(a_d);
+        Ok(qdd)
+    };
+    let mut ds = DMatrix::zeros(dof + 1, state);
+    let mut di = DMatrix::zeros(dof + 1, n);
+    let road0 = vec![0.0; n];
+    let y0 = vec![0.0; state];
+    for j in 0..state {
+        let (mut yp, mut ym) = (y0.clone(), y0.clone());
         yp[j] = h;
         ym[j] = -h;
         let (fp, fm) = (eval(&yp, &road0)?, eval(&ym, &road0)?);
-        for i in 0..=DOF {
+        for i in 0..=dof {
             ds[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
-    for j in 0..STATIONS {
-        let (mut rp, mut rm) = ([0.0; STATIONS], [0.0; STATIONS]);
+    for j in 0..n {
+        let (mut rp, mut rm) = (road0.clone(), road0.clone());
         rp[j] = h;
         rm[j] = -h;
-        let (fp, fm) = (eval(&[0.0; STATE], &rp)?, eval(&[0.0; STATE], &rm)?);
-        for i in 0..=DOF {
+        let (fp, fm) = (eval(&y0, &rp)?, eval(&y0, &rm)?);
+        for i in 0..=dof {
             di[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
@@ -94,13 +104,16 @@ fn max_abs(m: &DMatrix<f64>) -> f64 {
 }
 
 /// Linearise a formulation about its static equilibrium (y = 0, flat road).
-pub fn linearise<F: Formulation>(
-    f: &F,
+pub fn linearise(
+    f: &dyn Formulation,
     p: &LinearisationParameters,
-) -> Result<Linearisation, ValidateError> {
+) -> Result<Linearisation, LinearError> {
+    let layout = f.layout();
+    let (n, dof) = (layout.count(), layout.dof());
+    let state = 2 * dof;
     let h = positive("step", p.step)?;
     if h > 1e-3 {
-        return Err(ValidateError::Parameter {
+        return Err(LinearError::Parameter {
             field: "step",
             reason: format!(
                 "{h} is too large for a derivative about equilibrium; use 1e-8 to 1e-4"
@@ -109,24 +122,23 @@ pub fn linearise<F: Formulation>(
     }
     let (ds, di) = jacobians(f, h)?;
     let (ds10, di10) = jacobians(f, 10.0 * h)?;
-    let scale_s = max_abs(&ds.rows(0, DOF).into_owned());
-    let scale_i = max_abs(&di.rows(0, DOF).into_owned());
-    let conv_s = max_abs(&(&ds - &ds10).rows(0, DOF).into_owned()) / scale_s;
-    let conv_i = max_abs(&(&di - &di10).rows(0, DOF).into_owned()) / scale_i;
-    let mut a = DMatrix::zeros(STATE, STATE);
-    for i in 0..DOF {
-        a[(i, DOF + i)] = 1.0;
+    let scale_s = max_abs(&ds.rows(0, dof).into_owned());
+    let scale_i = max_abs(&di.rows(0, dof).into_owned());
+    let conv_s = max_abs(&(&ds - &ds10).rows(0, dof).into_owned()) / scale_s;
+    let conv_i = max_abs(&(&di - &di10).rows(0, dof).into_owned()) / scale_i;
+    let mut a = DMatrix::zeros(state, state);
+    for i in 0..dof {
+        a[(i, dof + i)] = 1.0;
     }
-    a.view_mut((DOF, 0), (DOF, STATE))
-        .copy_from(&ds.rows(0, DOF));
-    let mut b = DMatrix::zeros(STATE, STATIONS);
-    b.view_mut((DOF, 0), (DOF, STATIONS))
-        .copy_from(&di.rows(0, DOF));
+    a.view_mut((dof, 0), (dof, state))
+        .copy_from(&ds.rows(0, dof));
+    let mut b = DMatrix::zeros(state, n);
+    b.view_mut((dof, 0), (dof, n)).copy_from(&di.rows(0, dof));
     Ok(Linearisation {
         state_matrix: a,
         input_matrix: b,
-        driver_state: ds.row(DOF).transpose(),
-        driver_input: di.row(DOF).transpose(),
+        driver_state: ds.row(dof).transpose(),
+        driver_input: di.row(dof).transpose(),
         step: h,
         step_convergence: conv_s.max(conv_i),
     })
@@ -144,7 +156,7 @@ mod tests {
         for step in [0.0, -1e-6, f64::NAN, 0.1] {
             let e = linearise(&p.model, &LinearisationParameters { step }).unwrap_err();
             assert!(
-                matches!(e, ValidateError::Parameter { field: "step", .. }),
+                matches!(e, LinearError::Parameter { field: "step", .. }),
                 "{e}"
             );
         }
@@ -157,8 +169,8 @@ mod tests {
     fn a_uniform_road_rise_is_a_rigid_lift() {
         let p = Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap();
         let lin = linearise(&p.model, &LinearisationParameters::default()).unwrap();
-        let from_road = &lin.input_matrix * DVector::from_element(STATIONS, 1.0);
-        let mut lift = DVector::zeros(STATE);
+        let from_road = &lin.input_matrix * DVector::from_element(14, 1.0);
+        let mut lift = DVector::zeros(34);
         lift[0] = 1.0;
         let from_state = &lin.state_matrix * lift;
         let scale = from_road.amax();

@@ -1,27 +1,29 @@
-//! Modal analysis of a linearised formulation: damped modes from the eigenvalues of the 34×34
-//! state matrix (complex pairs λ: frequency |λ|/2π, damping ratio -Re λ/|λ|) and undamped
+//! Modal analysis of a linearised formulation: damped modes from the eigenvalues of the
+//! 2 (3 + 2n) square state matrix (complex pairs λ: frequency |λ|/2π, damping ratio -Re λ/|λ|) and undamped
 //! modes from M⁻¹K = -∂q̈/∂q (eigenvalues ω²). Shapes come from inverse iteration; each mode is
 //! labelled by the share of its kinetic energy in hull bounce, pitch, roll and each wheel.
 
-use crate::error::ValidateError;
+use crate::error::LinearError;
 use crate::linearise::Linearisation;
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 use std::f64::consts::PI;
-use trackride_core::eom::DOF;
-use trackride_core::vehicle::{STATIONS, STATIONS_PER_SIDE, StationId, Vehicle};
+use trackride_core::vehicle::{Layout, Vehicle};
 
 type C64 = Complex<f64>;
 
-/// Diagonal kinetic-energy weights of the 17 coordinates, used to label mode shapes:
+/// Diagonal kinetic-energy weights of the 3 + 2n coordinates, used to label mode shapes:
 /// bounce M + Σm, pitch I + Σ m D², roll J + Σ m b², arm k m L² (each wheel moving with
 /// the hull in the hull coordinates, about its pivot in its own).
 #[derive(Clone, Debug, PartialEq)]
-pub struct ModalInertia(pub [f64; DOF]);
+pub struct ModalInertia {
+    pub layout: Layout,
+    pub weights: Vec<f64>,
+}
 
 impl ModalInertia {
-    pub fn of_vehicle(v: &Vehicle, arm_angle_rad: &[f64; STATIONS]) -> ModalInertia {
-        let mut w = [0.0; DOF];
+    pub fn of_vehicle(v: &Vehicle, arm_angle_rad: &[f64]) -> ModalInertia {
+        let mut w = vec![0.0; v.layout.dof()];
         w[0] = v.total_mass_kg();
         w[1] = v.hull.pitch_inertia_kg_m2;
         w[2] = v.hull.roll_inertia_kg_m2;
@@ -31,7 +33,10 @@ impl ModalInertia {
             w[2] += s.unsprung_mass_kg * s.lateral_offset_m * s.lateral_offset_m;
             w[3 + k] = s.unsprung_mass_kg * s.arm_length_m * s.arm_length_m;
         }
-        ModalInertia(w)
+        ModalInertia {
+            layout: v.layout,
+            weights: w,
+        }
     }
 }
 
@@ -52,7 +57,7 @@ pub struct Mode {
     pub frequency_hz: f64,
     /// -Re λ / |λ|; 0 for undamped modes.
     pub damping_ratio: f64,
-    /// The 17 coordinates [X, θ, ϕ, ψ_1..ψ_14], scaled so the largest is +1 (damped modes:
+    /// The 3 + 2n coordinates [X, θ, ϕ, ψ_1..ψ_2n], scaled so the largest is +1 (damped modes:
     /// the real part after rotating the largest component to the real axis).
     pub shape: Vec<f64>,
     pub energy_share: EnergyShare,
@@ -72,9 +77,9 @@ pub struct ModalAnalysis {
 }
 
 /// Eigenvalues of a real square matrix.
-fn eigenvalues(m: &DMatrix<f64>) -> Result<Vec<C64>, ValidateError> {
+fn eigenvalues(m: &DMatrix<f64>) -> Result<Vec<C64>, LinearError> {
     let schur = m.clone().try_schur(1e-14, 10_000).ok_or_else(|| {
-        ValidateError::LinearAlgebra("the Schur decomposition did not converge".into())
+        LinearError::LinearAlgebra("the Schur decomposition did not converge".into())
     })?;
     Ok(schur.complex_eigenvalues().iter().copied().collect())
 }
@@ -85,7 +90,7 @@ fn eigenvector(
     a: &DMatrix<C64>,
     lambda: C64,
     others: &[DVector<C64>],
-) -> Result<DVector<C64>, ValidateError> {
+) -> Result<DVector<C64>, LinearError> {
     let n = a.nrows();
     let shift = lambda + C64::new(1e-10, 1e-10) * (lambda.norm() + 1.0);
     let lu = (a - DMatrix::<C64>::identity(n, n) * shift).lu();
@@ -99,11 +104,11 @@ fn eigenvector(
             v -= o * c;
         }
         v = lu.solve(&v).ok_or_else(|| {
-            ValidateError::LinearAlgebra("singular shifted matrix in inverse iteration".into())
+            LinearError::LinearAlgebra("singular shifted matrix in inverse iteration".into())
         })?;
         let norm = v.norm();
         if !(norm.is_finite() && norm > 0.0) {
-            return Err(ValidateError::LinearAlgebra(
+            return Err(LinearError::LinearAlgebra(
                 "inverse iteration lost the eigenvector".into(),
             ));
         }
@@ -112,19 +117,24 @@ fn eigenvector(
     Ok(v)
 }
 
-/// The 17 position components scaled so the largest is +1, real part.
-fn normalised_shape(v: &DVector<C64>) -> [f64; DOF] {
-    let (imax, _) = (0..DOF)
+/// The 3 + 2n position components scaled so the largest is +1, real part.
+fn normalised_shape(v: &DVector<C64>, dof: usize) -> Vec<f64> {
+    let (imax, _) = (0..dof)
         .map(|i| (i, v[i].norm()))
         .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     let pivot = v[imax];
-    std::array::from_fn(|i| (v[i] / pivot).re)
+    (0..dof).map(|i| (v[i] / pivot).re).collect()
 }
 
-fn energy(shape: &[f64; DOF], w: &ModalInertia) -> [f64; DOF] {
-    let e: [f64; DOF] = std::array::from_fn(|i| w.0[i] * shape[i] * shape[i]);
+fn energy(shape: &[f64], w: &ModalInertia) -> Vec<f64> {
+    let e: Vec<f64> = w
+        .weights
+        .iter()
+        .zip(shape)
+        .map(|(w, x)| w * x * x)
+        .collect();
     let total: f64 = e.iter().sum();
-    e.map(|x| x / total)
+    e.into_iter().map(|x| x / total).collect()
 }
 
 /// Sign changes front to rear among the significant components of one side's arm shape.
@@ -139,8 +149,9 @@ fn sign_changes(side: &[f64]) -> usize {
 }
 
 /// Label a shape by its dominant motion (kinetic-energy shares).
-pub fn label(shape: &[f64; DOF], w: &ModalInertia) -> (String, EnergyShare) {
+pub fn label(shape: &[f64], w: &ModalInertia) -> (String, EnergyShare) {
     let e = energy(shape, w);
+    let per_side = w.layout.per_side();
     let wheels: f64 = e[3..].iter().sum();
     let share = EnergyShare {
         bounce: e[0],
@@ -165,10 +176,10 @@ pub fn label(shape: &[f64; DOF], w: &ModalInertia) -> (String, EnergyShare) {
         .enumerate()
         .fold((0, 0.0), |a, (k, x)| if *x > a.1 { (k, *x) } else { a });
     if emax >= 0.5 * wheels {
-        return (format!("wheel hop {}", StationId::from_index(kmax)), share);
+        return (format!("wheel hop {}", w.layout.id(kmax)), share);
     }
     let arms = &shape[3..];
-    let (left, right) = (&arms[..STATIONS_PER_SIDE], &arms[STATIONS_PER_SIDE..]);
+    let (left, right) = (&arms[..per_side], &arms[per_side..]);
     let phase = |a: f64, b: f64| {
         if a * b >= 0.0 {
             "in phase"
@@ -177,8 +188,8 @@ pub fn label(shape: &[f64; DOF], w: &ModalInertia) -> (String, EnergyShare) {
         }
     };
     // one station number on both sides (degenerate left/right pair)
-    let (imax, pair) = (0..STATIONS_PER_SIDE)
-        .map(|i| (i, e[3 + i] + e[3 + STATIONS_PER_SIDE + i]))
+    let (imax, pair) = (0..per_side)
+        .map(|i| (i, e[3 + i] + e[3 + per_side + i]))
         .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     if pair >= 0.5 * wheels {
         return (
@@ -190,7 +201,7 @@ pub fn label(shape: &[f64; DOF], w: &ModalInertia) -> (String, EnergyShare) {
             share,
         );
     }
-    let e_left: f64 = e[3..3 + STATIONS_PER_SIDE].iter().sum();
+    let e_left: f64 = e[3..3 + per_side].iter().sum();
     let (side, along) = if e_left > 0.8 * wheels {
         ("left".to_string(), left)
     } else if e_left < 0.2 * wheels {
@@ -215,7 +226,7 @@ pub fn label(shape: &[f64; DOF], w: &ModalInertia) -> (String, EnergyShare) {
 }
 
 /// Eigenvectors for a list of eigenvalues of `a`, orthogonalised within clusters.
-fn eigenvectors(a: &DMatrix<C64>, lambdas: &[C64]) -> Result<Vec<DVector<C64>>, ValidateError> {
+fn eigenvectors(a: &DMatrix<C64>, lambdas: &[C64]) -> Result<Vec<DVector<C64>>, LinearError> {
     let mut out: Vec<DVector<C64>> = Vec::with_capacity(lambdas.len());
     for (i, l) in lambdas.iter().enumerate() {
         let cluster: Vec<DVector<C64>> = (0..i)
@@ -231,9 +242,10 @@ fn eigenvectors(a: &DMatrix<C64>, lambdas: &[C64]) -> Result<Vec<DVector<C64>>, 
 pub fn modal_analysis(
     lin: &Linearisation,
     w: &ModalInertia,
-) -> Result<ModalAnalysis, ValidateError> {
-    // damped: the 34×34 state matrix
+) -> Result<ModalAnalysis, LinearError> {
+    // damped: the state matrix
     let a = &lin.state_matrix;
+    let dof = lin.dof();
     let mut lambdas = eigenvalues(a)?;
     lambdas.sort_by(|x, y| x.norm().total_cmp(&y.norm()));
     let scale = lambdas.iter().fold(0.0_f64, |m, l| m.max(l.norm()));
@@ -253,13 +265,13 @@ pub fn modal_analysis(
         .iter()
         .zip(&vectors)
         .map(|(l, v)| {
-            let shape = normalised_shape(v);
+            let shape = normalised_shape(v, dof);
             let (label, energy_share) = label(&shape, w);
             Mode {
                 label,
                 frequency_hz: l.norm() / (2.0 * PI),
                 damping_ratio: -l.re / l.norm(),
-                shape: shape.to_vec(),
+                shape,
                 energy_share,
             }
         })
@@ -273,7 +285,7 @@ pub fn modal_analysis(
         .iter()
         .find(|l| l.re <= 0.0 || l.im.abs() > 1e-6 * l.re.abs())
     {
-        return Err(ValidateError::LinearAlgebra(format!(
+        return Err(LinearError::LinearAlgebra(format!(
             "M⁻¹K has the eigenvalue {bad}: the equilibrium is not a stable minimum"
         )));
     }
@@ -284,15 +296,13 @@ pub fn modal_analysis(
         .iter()
         .zip(&uvectors)
         .map(|(l, v)| {
-            let mut full = DVector::<C64>::zeros(DOF);
-            full.copy_from(v);
-            let shape = normalised_shape(&full);
+            let shape = normalised_shape(v, dof);
             let (label, energy_share) = label(&shape, w);
             Mode {
                 label,
                 frequency_hz: l.re.sqrt() / (2.0 * PI),
                 damping_ratio: 0.0,
-                shape: shape.to_vec(),
+                shape,
                 energy_share,
             }
         })
@@ -365,15 +375,18 @@ mod tests {
 
     #[test]
     fn labels_follow_the_energy() {
-        let w = ModalInertia([1.0; DOF]);
-        let mut s = [0.0; DOF];
+        let w = ModalInertia {
+            layout: Layout::PAPER,
+            weights: vec![1.0; 17],
+        };
+        let mut s = [0.0; 17];
         s[1] = 1.0;
         s[0] = 0.2;
         assert_eq!(label(&s, &w).0, "hull pitch");
-        let mut s = [0.0; DOF];
+        let mut s = [0.0; 17];
         s[3 + 9] = 1.0;
         assert_eq!(label(&s, &w).0, "wheel hop R3");
-        let mut s = [0.0; DOF];
+        let mut s = [0.0; 17];
         for k in 0..7 {
             s[3 + k] = 1.0;
             s[10 + k] = -1.0;

@@ -1,31 +1,33 @@
-//! An independent formulation of the same vehicle, derived from Lagrange's equations
-//! (docs/MULTIBODY.md) rather than from the paper's force balances: the hull a rigid body in
-//! heave, pitch and roll with exact rotation kinematics, each arm + wheel a point mass on a
-//! revolute joint at its pivot, gravity, the hydro-gas units as absolute non-linear torques,
-//! pad springs on the absolute deflection, the same stops and lift-off. It finds its own
-//! static equilibrium (Newton, `statics`), and states are deviations from it, as in the paper
-//! model, so both feed the same observers and linearisation.
+//! trackride-multibody: an independent formulation of the same vehicle, derived from
+//! Lagrange's equations (docs/MULTIBODY.md) rather than from the paper's force balances: the
+//! hull a rigid body in heave, pitch and roll with exact rotation kinematics, each arm + wheel
+//! a point mass on a revolute joint at its pivot, gravity, the spring units (hydro-gas or
+//! torsion bar) as absolute non-linear torques through the same law objects as the paper
+//! model (`trackride_core::suspension`), the dampers, pad springs on the absolute deflection,
+//! the same stops and lift-off, for any station count. It finds its own static equilibrium
+//! (Newton, `statics`), and states are deviations from it, as in the paper model, so both feed
+//! the same observers, loop and linearisation.
 
 mod energy;
+mod error;
 mod kinematics;
 mod statics;
 
 pub use energy::Energy;
+pub use error::MultibodyError;
 pub use statics::MultibodyStatics;
 
-use crate::error::ValidateError;
-use crate::formulation::Formulation;
 use kinematics::{ArmGeometry, Attitude, V3};
 use nalgebra::Matrix3;
-use trackride_core::eom::{DOF, GasExhausted, STATE, StationState};
-use trackride_core::hydrogas::{GasState, HydroGasUnit};
-use trackride_core::integrate::OdeSystem;
-use trackride_core::vehicle::{STATIONS, Vehicle};
+use trackride_core::eom::{Excitation, GasExhausted, StationState};
+use trackride_core::suspension::{Damper, DamperLaw, RideLaw, RideSpring, Spring, SpringLaw, Stops};
+use trackride_core::vehicle::{Layout, Vehicle};
+use trackride_core::Formulation;
 
 /// Which force elements act; the energy test switches the dissipative and one-sided ones off.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MultibodyOptions {
-    /// Viscous damper of the hydro-gas unit.
+    /// The dampers.
     pub damping: bool,
     /// Rebound and bump stops.
     pub stops: bool,
@@ -58,10 +60,10 @@ impl MultibodyOptions {
     }
 }
 
-/// Which gas law the units follow: slow compression from the charge state (statics) or the
+/// Which law the spring units follow: slow loading from the charge state (statics) or the
 /// ride law about the static state (dynamics), MODEL.md §3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum GasLaw {
+enum Law {
     Static,
     Ride,
 }
@@ -71,9 +73,11 @@ struct StationModel {
     geometry: ArmGeometry,
     mass_kg: f64,
     pad_n_per_m: f64,
-    unit: HydroGasUnit,
-    /// Ride-law reference: this formulation's own static gas state.
-    gas: GasState,
+    spring: Spring,
+    /// The ride law about this formulation's own static state.
+    ride: RideSpring,
+    damper: Damper,
+    stops: Stops,
 }
 
 /// `M(q) q̈ = b(q, q̇, road)` in arrow form: dense 3×3 hull block, one coupling column and one
@@ -81,31 +85,39 @@ struct StationModel {
 struct Arrow {
     hull: Matrix3<f64>,
     hull_rhs: V3,
-    coupling: [V3; STATIONS],
-    arm_inertia: [f64; STATIONS],
-    arm_rhs: [f64; STATIONS],
+    coupling: Vec<V3>,
+    arm_inertia: Vec<f64>,
+    arm_rhs: Vec<f64>,
 }
 
 /// The Lagrangian multibody model of one vehicle about its own static equilibrium.
 #[derive(Clone, Debug)]
 pub struct MultibodyModel {
+    layout: Layout,
     stations: Vec<StationModel>,
     hull_mass_kg: f64,
     /// Principal inertias about body x (roll J), y (pitch I), z (yaw), kg m².
     inertia: V3,
     gravity_m_s2: f64,
+    /// M_tot h_cg, kg m: the pitch moment per unit forward acceleration (MODEL.md §11).
+    pitch_load_kg_m: f64,
     driver: V3,
     options: MultibodyOptions,
     statics: MultibodyStatics,
-    /// Absolute generalised coordinates at static equilibrium [z, θ, ϕ, γ_1..γ_14].
-    q_static: [f64; DOF],
+    /// Absolute generalised coordinates at static equilibrium [z, θ, ϕ, γ_1..γ_2n].
+    q_static: Vec<f64>,
 }
 
 impl MultibodyModel {
     /// Build the model and solve its static equilibrium.
-    pub fn new(v: &Vehicle, options: MultibodyOptions) -> Result<MultibodyModel, ValidateError> {
+    pub fn new(v: &Vehicle, options: MultibodyOptions) -> Result<MultibodyModel, MultibodyError> {
         if let Some(iz) = options.yaw_inertia_kg_m2 {
-            crate::error::positive("yaw_inertia_kg_m2", iz)?;
+            if !(iz.is_finite() && iz > 0.0) {
+                return Err(MultibodyError::Parameter {
+                    field: "yaw_inertia_kg_m2",
+                    reason: format!("must be a positive finite number, got {iz}"),
+                });
+            }
         }
         let h = &v.hull;
         let stations = v
@@ -122,25 +134,26 @@ impl MultibodyModel {
                 },
                 mass_kg: s.unsprung_mass_kg,
                 pad_n_per_m: s.pad_stiffness_n_per_m,
-                unit: s.unit.clone(),
-                gas: GasState {
-                    pressure_pa: 0.0,
-                    volume_m3: 0.0,
-                },
+                spring: s.spring.clone(),
+                ride: s.spring.ride(s.stops.rebound_angle_rad),
+                damper: s.damper,
+                stops: s.stops,
             })
             .collect();
         let yaw = options
             .yaw_inertia_kg_m2
             .unwrap_or(h.pitch_inertia_kg_m2 + h.roll_inertia_kg_m2);
         let mut model = MultibodyModel {
+            layout: v.layout,
             stations,
             hull_mass_kg: h.mass_kg,
             inertia: V3::new(h.roll_inertia_kg_m2, h.pitch_inertia_kg_m2, yaw),
             gravity_m_s2: v.gravity_m_s2,
+            pitch_load_kg_m: v.total_mass_kg() * h.h_cg_m,
             driver: V3::new(v.driver_x_m, v.driver_y_m, 0.0),
             options,
-            statics: MultibodyStatics::unsolved(),
-            q_static: [0.0; DOF],
+            statics: MultibodyStatics::unsolved(v.layout),
+            q_static: vec![0.0; v.layout.dof()],
         };
         let st = statics::solve(&model)?;
         model.q_static[0] = st.heave_m;
@@ -148,7 +161,7 @@ impl MultibodyModel {
         model.q_static[2] = st.roll_rad;
         model.q_static[3..].copy_from_slice(&st.arm_angle_rad);
         for (k, s) in model.stations.iter_mut().enumerate() {
-            s.gas = st.gas[k];
+            s.ride = s.spring.ride(st.arm_angle_rad[k]);
         }
         model.statics = st;
         Ok(model)
@@ -162,27 +175,32 @@ impl MultibodyModel {
         &self.options
     }
 
-    /// Absolute coordinates [z, θ, ϕ, γ_k] of a deviation state.
-    fn absolute(&self, y: &[f64; STATE]) -> ([f64; DOF], [f64; DOF]) {
-        let q = std::array::from_fn(|i| self.q_static[i] + y[i]);
-        let qd = std::array::from_fn(|i| y[DOF + i]);
-        (q, qd)
+    fn dof(&self) -> usize {
+        self.layout.dof()
+    }
+
+    /// Absolute coordinates [z, θ, ϕ, γ_k] and rates of a deviation state.
+    fn absolute(&self, y: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let dof = self.dof();
+        let q = (0..dof).map(|i| self.q_static[i] + y[i]).collect();
+        (q, y[dof..2 * dof].to_vec())
     }
 
     /// Assemble the equations at absolute coordinates q, rates qd (docs/MULTIBODY.md §3-5).
     fn assemble(
         &self,
-        q: &[f64; DOF],
-        qd: &[f64; DOF],
-        road_m: &[f64; STATIONS],
-        law: GasLaw,
-        out: &mut [StationState; STATIONS],
+        q: &[f64],
+        qd: &[f64],
+        input: &Excitation,
+        law: Law,
+        out: &mut [StationState],
     ) -> Result<Arrow, GasExhausted> {
         let g = self.gravity_m_s2;
         let att = Attitude::new(q[1], q[2], qd[1], qd[2]);
         let ib = self.inertia;
         let iw = ib.component_mul(&att.omega);
-        // hull: translation M z̈ = -M g, rotation G^T (I ω̇ + ω × I ω) = 0 (eq. 9)
+        // hull: translation M z̈ = -M g, rotation G^T (I ω̇ + ω × I ω) = 0 (eq. 9), and the
+        // pitch load of a forward acceleration (MODEL.md §11)
         let gyro = ib.component_mul(&att.omega_dot_bias) + att.omega.cross(&iw);
         let g_th_i = ib.component_mul(&att.g_theta);
         let mut hull = Matrix3::new(
@@ -198,12 +216,13 @@ impl MultibodyModel {
         );
         let mut hull_rhs = V3::new(
             -self.hull_mass_kg * g,
-            -att.g_theta.dot(&gyro),
+            -att.g_theta.dot(&gyro) - self.pitch_load_kg_m * input.longitudinal_acc_m_s2,
             -att.g_phi.dot(&gyro),
         );
-        let mut coupling = [V3::zeros(); STATIONS];
-        let mut arm_inertia = [0.0; STATIONS];
-        let mut arm_rhs = [0.0; STATIONS];
+        let n = self.stations.len();
+        let mut coupling = vec![V3::zeros(); n];
+        let mut arm_inertia = vec![0.0; n];
+        let mut arm_rhs = vec![0.0; n];
         for (k, s) in self.stations.iter().enumerate() {
             let gamma = q[3 + k];
             let gamma_dot = qd[3 + k];
@@ -216,38 +235,39 @@ impl MultibodyModel {
                 + gamma_dot * gamma_dot * ddw;
             // pad on the absolute deflection, vertical in the world (eq. 7)
             let z_w = q[0] + att.up.dot(&w);
-            let raw = s.pad_n_per_m * (road_m[k] - z_w);
+            let raw = s.pad_n_per_m * (input.road_m[k] - z_w);
             let lifted = self.options.lift_off && raw < 0.0;
             let pad = if lifted { 0.0 } else { raw };
             let force = att.up * (pad - s.mass_kg * g);
-            // hydro-gas unit, damper and stops: torques between hull and arm (eq. 8)
-            let u_hgu = &s.unit;
-            let p = match law {
-                GasLaw::Static => {
-                    if u_hgu.gas_volume_at(gamma) <= 0.0 {
-                        return Err(GasExhausted {
-                            station: k,
-                            arm_angle_rad: gamma,
-                        });
-                    }
-                    u_hgu.static_pressure_pa(gamma)
-                }
-                GasLaw::Ride => u_hgu.ride_pressure_pa(&s.gas, gamma).ok_or(GasExhausted {
-                    station: k,
-                    arm_angle_rad: gamma,
-                })?,
+            // spring unit, damper and stops: torques between hull and arm (eq. 8)
+            let exhausted = GasExhausted {
+                station: k,
+                arm_angle_rad: gamma,
             };
-            let r = u_hgu.moment_arm_m(gamma);
-            let mut torque = -u_hgu.gas_torque_n_m(p, gamma);
-            if self.options.damping {
-                torque -= u_hgu.damping_n_s_per_m * r * r * gamma_dot;
-            }
+            let (spring, gauge) = match law {
+                Law::Static => {
+                    let t = s.spring.static_torque_n_m(gamma).ok_or(exhausted)?;
+                    let gauge = s
+                        .spring
+                        .as_hydro_gas()
+                        .map(|u| u.static_pressure_pa(gamma) - u.atmospheric_pressure_pa);
+                    (t, gauge)
+                }
+                Law::Ride => (
+                    s.ride.torque_n_m(gamma).ok_or(exhausted)?,
+                    s.ride.gauge_pressure_pa(gamma),
+                ),
+            };
+            let mut torque = -spring;
+            let damper = if self.options.damping {
+                s.damper.torque_n_m(gamma, gamma_dot)
+            } else {
+                0.0
+            };
+            torque -= damper;
             let (on_rebound, on_bump) = if self.options.stops {
-                torque += u_hgu.stop_torque_n_m(gamma);
-                (
-                    gamma < u_hgu.rebound_angle_rad,
-                    gamma > u_hgu.bump_angle_rad,
-                )
+                torque += s.stops.torque_n_m(gamma);
+                (s.stops.on_rebound(gamma), s.stops.on_bump(gamma))
             } else {
                 (false, false)
             };
@@ -264,7 +284,9 @@ impl MultibodyModel {
             out[k] = StationState {
                 arm_angle_rad: gamma,
                 contact_force_n: pad,
-                gas_gauge_pressure_pa: p - u_hgu.atmospheric_pressure_pa,
+                gas_gauge_pressure_pa: gauge.unwrap_or(0.0),
+                spring_torque_n_m: spring,
+                damper_power_w: damper * gamma_dot,
                 on_rebound_stop: on_rebound,
                 on_bump_stop: on_bump,
                 lifted_off: lifted,
@@ -279,13 +301,20 @@ impl MultibodyModel {
         })
     }
 
-    /// Generalised forces at rest with the static gas law: zero at static equilibrium.
-    fn static_residuals(&self, q: &[f64; DOF]) -> Result<[f64; DOF], GasExhausted> {
-        let mut out = [StationState::default(); STATIONS];
-        let a = self.assemble(q, &[0.0; DOF], &[0.0; STATIONS], GasLaw::Static, &mut out)?;
-        let mut r = [0.0; DOF];
-        r[..3].copy_from_slice(a.hull_rhs.as_slice());
-        r[3..].copy_from_slice(&a.arm_rhs);
+    /// Generalised forces at rest with the static law: zero at static equilibrium.
+    fn static_residuals(&self, q: &[f64]) -> Result<Vec<f64>, GasExhausted> {
+        let n = self.stations.len();
+        let mut out = vec![StationState::default(); n];
+        let road = vec![0.0; n];
+        let a = self.assemble(
+            q,
+            &vec![0.0; q.len()],
+            &Excitation::road(&road),
+            Law::Static,
+            &mut out,
+        )?;
+        let mut r = a.hull_rhs.as_slice().to_vec();
+        r.extend_from_slice(&a.arm_rhs);
         Ok(r)
     }
 }
@@ -295,19 +324,23 @@ impl Formulation for MultibodyModel {
         "multibody"
     }
 
+    fn layout(&self) -> Layout {
+        self.layout
+    }
+
     fn accelerations(
         &self,
-        y: &[f64; STATE],
-        road_m: &[f64; STATIONS],
-        qdd: &mut [f64; DOF],
-        out: &mut [StationState; STATIONS],
+        y: &[f64],
+        input: &Excitation,
+        qdd: &mut [f64],
+        out: &mut [StationState],
     ) -> Result<(), GasExhausted> {
         let (q, qd) = self.absolute(y);
-        let a = self.assemble(&q, &qd, road_m, GasLaw::Ride, out)?;
+        let a = self.assemble(&q, &qd, input, Law::Ride, out)?;
         // eliminate the diagonal arm block: Schur complement on the hull (eq. 10)
         let mut s = a.hull;
         let mut r = a.hull_rhs;
-        for k in 0..STATIONS {
+        for k in 0..self.stations.len() {
             let inv = 1.0 / a.arm_inertia[k];
             s -= a.coupling[k] * a.coupling[k].transpose() * inv;
             r -= a.coupling[k] * (a.arm_rhs[k] * inv);
@@ -317,14 +350,14 @@ impl Formulation for MultibodyModel {
             .solve(&r)
             .expect("the hull's effective inertia is positive definite");
         qdd[..3].copy_from_slice(u.as_slice());
-        for k in 0..STATIONS {
+        for k in 0..self.stations.len() {
             qdd[3 + k] = (a.arm_rhs[k] - a.coupling[k].dot(&u)) / a.arm_inertia[k];
         }
         Ok(())
     }
 
     /// Exact vertical acceleration of the driver's point: z̈ + up·(ω̇ × p + ω × (ω × p)).
-    fn driver_acceleration(&self, y: &[f64; STATE], qdd: &[f64; DOF]) -> f64 {
+    fn driver_acceleration(&self, y: &[f64], qdd: &[f64]) -> f64 {
         let (q, qd) = self.absolute(y);
         let att = Attitude::new(q[1], q[2], qd[1], qd[2]);
         let omega_dot = att.g_theta * qdd[1] + att.g_phi * qdd[2];
@@ -335,7 +368,7 @@ impl Formulation for MultibodyModel {
     }
 
     /// Exact vertical displacement of the driver's point from static, m.
-    fn driver_displacement(&self, y: &[f64; STATE]) -> f64 {
+    fn driver_displacement(&self, y: &[f64]) -> f64 {
         let (q, _) = self.absolute(y);
         let now = q[0] + Attitude::new(q[1], q[2], 0.0, 0.0).up.dot(&self.driver);
         let qs = &self.q_static;
@@ -344,121 +377,111 @@ impl Formulation for MultibodyModel {
     }
 }
 
-/// Free motion on flat ground (road at the static contact level).
-impl OdeSystem<STATE> for MultibodyModel {
-    type Error = GasExhausted;
-    fn rhs(
-        &mut self,
-        _t: f64,
-        y: &[f64; STATE],
-        dy: &mut [f64; STATE],
-    ) -> Result<(), GasExhausted> {
-        let mut qdd = [0.0; DOF];
-        let mut out = [StationState::default(); STATIONS];
-        Formulation::accelerations(self, y, &[0.0; STATIONS], &mut qdd, &mut out)?;
-        dy[..DOF].copy_from_slice(&y[DOF..]);
-        dy[DOF..].copy_from_slice(&qdd);
-        Ok(())
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use trackride_core::vehicle::VehicleSpec;
 
-    fn model(options: MultibodyOptions) -> MultibodyModel {
-        let v = VehicleSpec::default().validate().unwrap();
-        MultibodyModel::new(&v, options).unwrap()
+    /// The paper tank and the M113-class carrier (torsion bars, rotary dampers).
+    fn vehicles() -> Vec<(&'static str, Vehicle)> {
+        let m113: VehicleSpec =
+            toml::from_str(include_str!("../../../examples/m113-vehicle.toml")).unwrap();
+        vec![
+            ("paper", VehicleSpec::default().validate().unwrap()),
+            ("m113", m113.validate().unwrap()),
+        ]
     }
 
-    fn state(scale: f64) -> [f64; STATE] {
-        std::array::from_fn(|i| {
-            if i < DOF {
-                scale * ((i as f64) * 1.3).sin()
-            } else {
-                0.4 * ((i as f64) * 0.7).cos()
-            }
-        })
+    fn state(mb: &MultibodyModel, scale: f64) -> Vec<f64> {
+        let dof = mb.dof();
+        (0..2 * dof)
+            .map(|i| {
+                if i < dof {
+                    scale * ((i as f64) * 1.3).sin()
+                } else {
+                    0.4 * ((i as f64) * 0.7).cos()
+                }
+            })
+            .collect()
     }
 
     /// Lagrange's equations evaluated numerically from the energy function alone:
     /// d/dt ∂T/∂q̇ - ∂T/∂q + ∂V/∂q = 0 at the accelerations the model returns. This checks the
-    /// mass matrix, the Coriolis and gyroscopic terms and every conservative force against
-    /// T and V independently of how `assemble` writes them.
+    /// mass matrix, the Coriolis and gyroscopic terms and every conservative force (gas springs
+    /// and torsion bars alike) against T and V independently of how `assemble` writes them.
     #[test]
     fn accelerations_satisfy_lagrange_equations_of_the_energy() {
-        let mb = model(MultibodyOptions::conservative());
-        let road = [0.0; STATIONS];
-        // small motion, and the hull at large pitch and roll
-        let mut large = state(0.02);
-        large[1] = 0.7;
-        large[2] = -0.5;
-        for y in [state(0.02), large] {
-            lagrange_residuals(&mb, &road, &y);
+        for (name, v) in vehicles() {
+            let mb = MultibodyModel::new(&v, MultibodyOptions::conservative()).unwrap();
+            let road = vec![0.0; mb.layout.count()];
+            // small motion, and the hull at large pitch and roll
+            let mut large = state(&mb, 0.02);
+            large[1] = 0.7;
+            large[2] = -0.5;
+            for y in [state(&mb, 0.02), large] {
+                lagrange_residuals(name, &mb, &road, &y);
+            }
         }
     }
 
-    fn lagrange_residuals(mb: &MultibodyModel, road: &[f64; STATIONS], y: &[f64; STATE]) {
-        let y = *y;
-        let road = *road;
-        let mut qdd = [0.0; DOF];
-        let mut out = [StationState::default(); STATIONS];
-        Formulation::accelerations(mb, &y, &road, &mut qdd, &mut out).unwrap();
-        let t = |y: &[f64; STATE]| mb.energy(y, &road).kinetic_j;
-        let v = |y: &[f64; STATE]| mb.energy(y, &road).potential_j;
+    fn lagrange_residuals(name: &str, mb: &MultibodyModel, road: &[f64], y: &[f64]) {
+        let dof = mb.dof();
+        let mut qdd = vec![0.0; dof];
+        let mut out = vec![StationState::default(); road.len()];
+        Formulation::accelerations(mb, y, &Excitation::road(road), &mut qdd, &mut out).unwrap();
+        let t = |y: &[f64]| mb.energy(y, road).kinetic_j;
+        let v = |y: &[f64]| mb.energy(y, road).potential_j;
         // nested fourth-order differences: h = 1e-3 balances truncation and round-off
         let h = 1e-3;
-        let d = |f: &dyn Fn(&[f64; STATE]) -> f64, y: &[f64; STATE], i: usize| {
+        let d = |f: &dyn Fn(&[f64]) -> f64, y: &[f64], i: usize| {
             // fourth-order central difference
             let at = |x: f64| {
-                let mut a = *y;
+                let mut a = y.to_vec();
                 a[i] += x;
                 f(&a)
             };
             (at(-2.0 * h) - 8.0 * at(-h) + 8.0 * at(h) - at(2.0 * h)) / (12.0 * h)
         };
-        for j in 0..DOF {
+        for j in 0..dof {
             // ∂T/∂q̇_j as a function of the state
-            let p = |y: &[f64; STATE]| d(&t, y, DOF + j);
+            let p = |y: &[f64]| d(&t, y, dof + j);
             // d/dt p = Σ ∂p/∂q_i q̇_i + ∂p/∂q̇_i q̈_i
             let mut dpdt = 0.0;
-            for i in 0..DOF {
-                dpdt += d(&p, &y, i) * y[DOF + i] + d(&p, &y, DOF + i) * qdd[i];
+            for i in 0..dof {
+                dpdt += d(&p, y, i) * y[dof + i] + d(&p, y, dof + i) * qdd[i];
             }
-            let (dt, dv) = (d(&t, &y, j), d(&v, &y, j));
+            let (dt, dv) = (d(&t, y, j), d(&v, y, j));
             let res = dpdt - dt + dv;
             // terms of a wrong Coriolis or gyroscopic expression are ~1e-3 of these
             let scale = dpdt.abs() + dt.abs() + dv.abs() + 1e4;
             assert!(
                 res.abs() < 1e-5 * scale,
-                "coordinate {j}: residual {res} (scale {scale})"
+                "{name}: coordinate {j}: residual {res} (scale {scale})"
             );
         }
     }
 
     #[test]
     fn rests_at_its_own_static_equilibrium() {
-        let mb = model(MultibodyOptions {
-            damping: true,
-            stops: true,
-            lift_off: true,
-            yaw_inertia_kg_m2: None,
-        });
-        let mut qdd = [1.0; DOF];
-        let mut out = [StationState::default(); STATIONS];
-        Formulation::accelerations(&mb, &[0.0; STATE], &[0.0; STATIONS], &mut qdd, &mut out)
-            .unwrap();
-        assert!(qdd.iter().all(|a| a.abs() < 1e-7), "{qdd:?}");
-        let st = mb.statics();
-        let v = VehicleSpec::default().validate().unwrap();
-        let load: f64 = st.wheel_load_n.iter().sum();
-        assert!(
-            (load - v.weight_n()).abs() < 1e-8 * v.weight_n(),
-            "{load} vs {}",
-            v.weight_n()
-        );
-        assert!(st.residual_relative < 1e-10);
+        for (name, v) in vehicles() {
+            let mb = MultibodyModel::new(&v, MultibodyOptions::for_vehicle(&v)).unwrap();
+            let n = mb.layout.count();
+            let mut qdd = vec![1.0; mb.dof()];
+            let mut out = vec![StationState::default(); n];
+            let zero = vec![0.0; 2 * mb.dof()];
+            let road = vec![0.0; n];
+            Formulation::accelerations(&mb, &zero, &Excitation::road(&road), &mut qdd, &mut out)
+                .unwrap();
+            assert!(qdd.iter().all(|a| a.abs() < 1e-7), "{name}: {qdd:?}");
+            let st = mb.statics();
+            let load: f64 = st.wheel_load_n.iter().sum();
+            assert!(
+                (load - v.weight_n()).abs() < 1e-8 * v.weight_n(),
+                "{name}: {load} vs {}",
+                v.weight_n()
+            );
+            assert!(st.residual_relative < 1e-10);
+        }
     }
 
     #[test]

@@ -3,12 +3,12 @@
 //! central-difference Jacobian and a backtracking line search. The start is built from the
 //! vehicle alone (an even load share per wheel), not from the paper formulation's solution.
 
-use super::{GasLaw, MultibodyModel};
-use crate::error::ValidateError;
+use super::{Law, MultibodyModel};
+use crate::error::MultibodyError;
 use nalgebra::{DMatrix, DVector};
-use trackride_core::eom::{DOF, StationState};
-use trackride_core::hydrogas::GasState;
-use trackride_core::vehicle::{STATIONS, StationId};
+use trackride_core::eom::{Excitation, StationState};
+use trackride_core::suspension::{GasState, SpringLaw};
+use trackride_core::vehicle::Layout;
 
 /// The multibody model at rest.
 #[derive(Clone, Debug, PartialEq)]
@@ -20,11 +20,11 @@ pub struct MultibodyStatics {
     /// Roll, rad, left side up positive.
     pub roll_rad: f64,
     /// γ_k, rad.
-    pub arm_angle_rad: [f64; STATIONS],
+    pub arm_angle_rad: Vec<f64>,
     /// Pad contact forces, N.
-    pub wheel_load_n: [f64; STATIONS],
-    /// Gas state of each unit (the ride-law reference).
-    pub gas: [GasState; STATIONS],
+    pub wheel_load_n: Vec<f64>,
+    /// Gas state of each hydro-gas unit (the ride-law reference).
+    pub gas: Vec<Option<GasState>>,
     /// Largest residual relative to the weight (forces in N, moments in N m over 1 m).
     pub residual_relative: f64,
     pub newton_iterations: usize,
@@ -32,17 +32,15 @@ pub struct MultibodyStatics {
 
 impl MultibodyStatics {
     /// Before the solve: every quantity zero.
-    pub(super) fn unsolved() -> Self {
+    pub(super) fn unsolved(layout: Layout) -> Self {
+        let n = layout.count();
         MultibodyStatics {
             heave_m: 0.0,
             pitch_rad: 0.0,
             roll_rad: 0.0,
-            arm_angle_rad: [0.0; STATIONS],
-            wheel_load_n: [0.0; STATIONS],
-            gas: [GasState {
-                pressure_pa: 0.0,
-                volume_m3: 0.0,
-            }; STATIONS],
+            arm_angle_rad: vec![0.0; n],
+            wheel_load_n: vec![0.0; n],
+            gas: vec![None; n],
             residual_relative: f64::INFINITY,
             newton_iterations: 0,
         }
@@ -62,14 +60,13 @@ fn max_norm(r: &[f64], scale: f64) -> f64 {
 /// by bisection over the travel: the Newton start for station k.
 fn start_angle(model: &MultibodyModel, k: usize, z: f64) -> f64 {
     let s = &model.stations[k];
-    let u = &s.unit;
     let f = |g: f64| {
         let (w, _, _) = s.geometry.wheel(g);
         let pad = (s.pad_n_per_m * -(z + w.z)).max(0.0);
-        u.static_gas_torque_n_m(g)
+        s.spring.static_torque_n_m(g).unwrap_or(f64::INFINITY)
             - (pad - s.mass_kg * model.gravity_m_s2) * s.geometry.arm_m * g.sin()
     };
-    let (mut lo, mut hi) = (u.rebound_angle_rad, u.bump_angle_rad);
+    let (mut lo, mut hi) = (s.stops.rebound_angle_rad, s.stops.bump_angle_rad);
     if f(lo) >= 0.0 {
         return lo;
     }
@@ -88,12 +85,12 @@ fn start_angle(model: &MultibodyModel, k: usize, z: f64) -> f64 {
 }
 
 /// Level-hull start: the CG height at which the pads carry the weight, each arm balanced.
-fn start(model: &MultibodyModel, weight: f64) -> [f64; DOF] {
-    let pose = |z: f64| -> ([f64; DOF], f64) {
-        let mut q = [0.0; DOF];
+fn start(model: &MultibodyModel, weight: f64) -> Vec<f64> {
+    let pose = |z: f64| -> (Vec<f64>, f64) {
+        let mut q = vec![0.0; model.dof()];
         q[0] = z;
         let mut load = 0.0;
-        for k in 0..STATIONS {
+        for k in 0..model.stations.len() {
             let s = &model.stations[k];
             let g = start_angle(model, k, z);
             q[3 + k] = g;
@@ -117,14 +114,16 @@ fn norm2(r: &[f64], scale: f64) -> f64 {
     r.iter().map(|x| x * x).sum::<f64>().sqrt() / scale
 }
 
-pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, ValidateError> {
+pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, MultibodyError> {
+    let dof = model.dof();
+    let layout = model.layout;
     let g = model.gravity_m_s2;
     let weight = g * (model.hull_mass_kg + model.stations.iter().map(|s| s.mass_kg).sum::<f64>());
     let mut q = start(model, weight);
     let exhausted = |e: trackride_core::eom::GasExhausted| {
-        ValidateError::Statics(format!(
+        MultibodyError::Statics(format!(
             "the gas of station {} is exhausted at {:.1}° during the search",
-            StationId::from_index(e.station),
+            layout.id(e.station),
             e.arm_angle_rad.to_degrees()
         ))
     };
@@ -133,33 +132,33 @@ pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, Validate
     while max_norm(&r, weight) > TOLERANCE {
         iterations += 1;
         if iterations > 50 {
-            return Err(ValidateError::Statics(format!(
+            return Err(MultibodyError::Statics(format!(
                 "Newton's method did not converge (relative residual {:.2e})",
                 max_norm(&r, weight)
             )));
         }
-        let mut jac = DMatrix::zeros(DOF, DOF);
-        for j in 0..DOF {
-            let mut qp = q;
+        let mut jac = DMatrix::zeros(dof, dof);
+        for j in 0..dof {
+            let mut qp = q.clone();
             qp[j] += STEP;
             let rp = model.static_residuals(&qp).map_err(exhausted)?;
             qp[j] = q[j] - STEP;
             let rm = model.static_residuals(&qp).map_err(exhausted)?;
-            for i in 0..DOF {
+            for i in 0..dof {
                 jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * STEP);
             }
         }
         let dq = jac
             .lu()
-            .solve(&DVector::from_iterator(DOF, r.iter().map(|x| -x)))
+            .solve(&DVector::from_iterator(dof, r.iter().map(|x| -x)))
             .ok_or_else(|| {
-                ValidateError::Statics(
+                MultibodyError::Statics(
                     "singular stiffness matrix: the hull is not supported".into(),
                 )
             })?;
         let mut lambda = 1.0;
         loop {
-            let trial: [f64; DOF] = std::array::from_fn(|i| q[i] + lambda * dq[i]);
+            let trial: Vec<f64> = (0..dof).map(|i| q[i] + lambda * dq[i]).collect();
             match model.static_residuals(&trial) {
                 Ok(rt) if norm2(&rt, weight) < norm2(&r, weight) => {
                     q = trial;
@@ -167,7 +166,7 @@ pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, Validate
                     break;
                 }
                 _ if lambda < 1e-6 => {
-                    return Err(ValidateError::Statics(format!(
+                    return Err(MultibodyError::Statics(format!(
                         "line search stalled at relative residual {:.2e}",
                         max_norm(&r, weight)
                     )));
@@ -176,15 +175,23 @@ pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, Validate
             }
         }
     }
-    let mut out = [StationState::default(); STATIONS];
+    let n = model.stations.len();
+    let mut out = vec![StationState::default(); n];
+    let road = vec![0.0; n];
     model
-        .assemble(&q, &[0.0; DOF], &[0.0; STATIONS], GasLaw::Static, &mut out)
+        .assemble(
+            &q,
+            &vec![0.0; dof],
+            &Excitation::road(&road),
+            Law::Static,
+            &mut out,
+        )
         .map_err(exhausted)?;
     for (k, s) in model.stations.iter().enumerate() {
-        if q[3 + k] > s.unit.bump_angle_rad {
-            return Err(ValidateError::Statics(format!(
+        if s.stops.on_bump(q[3 + k]) {
+            return Err(MultibodyError::Statics(format!(
                 "station {} rests on its bump stop at {:.1}°",
-                StationId::from_index(k),
+                layout.id(k),
                 q[3 + k].to_degrees()
             )));
         }
@@ -193,16 +200,14 @@ pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, Validate
         heave_m: q[0],
         pitch_rad: q[1],
         roll_rad: q[2],
-        arm_angle_rad: std::array::from_fn(|k| q[3 + k]),
-        wheel_load_n: std::array::from_fn(|k| out[k].contact_force_n),
-        gas: std::array::from_fn(|k| {
-            let u = &model.stations[k].unit;
-            let gamma = q[3 + k];
-            GasState {
-                pressure_pa: u.static_pressure_pa(gamma),
-                volume_m3: u.gas_volume_at(gamma),
-            }
-        }),
+        arm_angle_rad: q[3..].to_vec(),
+        wheel_load_n: out.iter().map(|o| o.contact_force_n).collect(),
+        gas: model
+            .stations
+            .iter()
+            .enumerate()
+            .map(|(k, s)| s.spring.as_hydro_gas().map(|u| u.static_state(q[3 + k])))
+            .collect(),
         residual_relative: max_norm(&r, weight),
         newton_iterations: iterations,
     })

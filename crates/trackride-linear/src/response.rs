@@ -2,14 +2,12 @@
 //! H(ω) = c (jω I - A)⁻¹ B u(ω) + d u(ω), with u the terrain input of each wheel per unit
 //! terrain amplitude.
 
-use crate::error::{ValidateError, positive};
+use crate::error::{LinearError, positive};
 use crate::linearise::Linearisation;
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 use std::f64::consts::PI;
 use trackride_core::WheelPath;
-use trackride_core::eom::STATE;
-use trackride_core::vehicle::STATIONS;
 
 type C64 = Complex<f64>;
 
@@ -18,11 +16,8 @@ type C64 = Complex<f64>;
 pub enum TerrainInput {
     /// One profile under both tracks (left and right identical), each wheel seeing it
     /// delayed by its distance behind the leading wheel at `speed_m_s`: the rolling-vehicle input.
-    AllWheels {
-        speed_m_s: f64,
-        delay_m: [f64; STATIONS],
-    },
-    /// Unit input at one station only (index 0..14), the others on flat ground.
+    AllWheels { speed_m_s: f64, delay_m: Vec<f64> },
+    /// Unit input at one station only (index 0..2n), the others on flat ground.
     Station(usize),
 }
 
@@ -30,16 +25,16 @@ impl TerrainInput {
     pub fn all_wheels(path: &WheelPath, speed_m_s: f64) -> TerrainInput {
         TerrainInput::AllWheels {
             speed_m_s,
-            delay_m: path.delay_m,
+            delay_m: path.delay_m.clone(),
         }
     }
 
-    fn vector(&self, omega: f64) -> DVector<C64> {
+    fn vector(&self, omega: f64, stations: usize) -> DVector<C64> {
         match self {
-            TerrainInput::AllWheels { speed_m_s, delay_m } => DVector::from_fn(STATIONS, |k, _| {
+            TerrainInput::AllWheels { speed_m_s, delay_m } => DVector::from_fn(stations, |k, _| {
                 C64::from_polar(1.0, -omega * delay_m[k] / speed_m_s)
             }),
-            TerrainInput::Station(j) => DVector::from_fn(STATIONS, |k, _| {
+            TerrainInput::Station(j) => DVector::from_fn(stations, |k, _| {
                 C64::new(if k == *j { 1.0 } else { 0.0 }, 0.0)
             }),
         }
@@ -71,15 +66,17 @@ pub fn driver_response(
     lin: &Linearisation,
     input: &TerrainInput,
     frequency_hz: &[f64],
-) -> Result<FrequencyResponse, ValidateError> {
+) -> Result<FrequencyResponse, LinearError> {
+    let stations = lin.input_matrix.ncols();
+    let states = lin.state_matrix.nrows();
     match input {
         TerrainInput::AllWheels { speed_m_s, .. } => {
             positive("speed_m_s", *speed_m_s)?;
         }
-        TerrainInput::Station(j) if *j >= STATIONS => {
-            return Err(ValidateError::Parameter {
+        TerrainInput::Station(j) if *j >= stations => {
+            return Err(LinearError::Parameter {
                 field: "station",
-                reason: format!("must be below {STATIONS}, got {j}"),
+                reason: format!("must be below {stations}, got {j}"),
             });
         }
         TerrainInput::Station(_) => {}
@@ -97,11 +94,11 @@ pub fn driver_response(
     for &f in frequency_hz {
         positive("frequency_hz", f)?;
         let omega = 2.0 * PI * f;
-        let u = input.vector(omega);
+        let u = input.vector(omega, stations);
         let rhs = &b * &u;
-        let m = DMatrix::<C64>::identity(STATE, STATE) * C64::new(0.0, omega) - &a;
+        let m = DMatrix::<C64>::identity(states, states) * C64::new(0.0, omega) - &a;
         let x = m.lu().solve(&rhs).ok_or_else(|| {
-            ValidateError::LinearAlgebra(format!("jωI - A is singular at {f} Hz"))
+            LinearError::LinearAlgebra(format!("jωI - A is singular at {f} Hz"))
         })?;
         let h = c.dot(&x) + d.dot(&u);
         out.acceleration_gain_m_s2_per_m.push(h.norm());
@@ -125,7 +122,7 @@ mod tests {
         let e = driver_response(&lin, &TerrainInput::Station(14), &[1.0]).unwrap_err();
         assert!(matches!(
             e,
-            ValidateError::Parameter {
+            LinearError::Parameter {
                 field: "station",
                 ..
             }
@@ -133,7 +130,7 @@ mod tests {
         let e = driver_response(&lin, &TerrainInput::all_wheels(&p.path, 0.0), &[1.0]).unwrap_err();
         assert!(matches!(
             e,
-            ValidateError::Parameter {
+            LinearError::Parameter {
                 field: "speed_m_s",
                 ..
             }
@@ -141,7 +138,7 @@ mod tests {
         let e = driver_response(&lin, &TerrainInput::Station(0), &[-1.0]).unwrap_err();
         assert!(matches!(
             e,
-            ValidateError::Parameter {
+            LinearError::Parameter {
                 field: "frequency_hz",
                 ..
             }
@@ -158,7 +155,7 @@ mod tests {
         let all = driver_response(&lin, &TerrainInput::all_wheels(&p.path, v), &[f]).unwrap();
         let omega = 2.0 * PI * f;
         let mut sum = C64::new(0.0, 0.0);
-        for k in 0..STATIONS {
+        for k in 0..p.path.delay_m.len() {
             let r = driver_response(&lin, &TerrainInput::Station(k), &[f]).unwrap();
             let h = C64::from_polar(r.acceleration_gain_m_s2_per_m[0], r.phase_rad[0]);
             sum += h * C64::from_polar(1.0, -omega * p.path.delay_m[k] / v);
