@@ -182,6 +182,11 @@ impl SummaryBuilder {
         self.driver_acc_m_s2
     }
 
+    /// Take the driver's acceleration history, leaving it empty.
+    pub fn take_driver_acc(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.driver_acc_m_s2)
+    }
+
     pub fn finish(&self) -> Summary {
         let n = self.n;
         let mean = |sum: f64| if n == 0 { 0.0 } else { sum / n as f64 };

@@ -4,16 +4,18 @@
 //! shape), and the known sources of their differences evaluated for this vehicle.
 
 use crate::error::ValidateError;
-use crate::formulation::Formulation;
-use crate::linearise::{LinearisationParameters, linearise};
-use crate::modes::{ModalAnalysis, ModalInertia, Mode, modal_analysis, pair_modes};
-use crate::multibody::{MultibodyModel, MultibodyOptions};
-use crate::run;
 use serde::Serialize;
 use std::f64::consts::PI;
 use trackride_comfort::spectrum::{Psd, welch};
-use trackride_core::vehicle::{STATIONS, Vehicle};
-use trackride_core::{Observer, Prepared, RunParameters, Sample, Summary, SummaryBuilder};
+use trackride_core::vehicle::Vehicle;
+use trackride_core::{
+    Formulation, Observer, Prepared, RunParameters, Sample, Summary, SummaryBuilder,
+};
+use trackride_linear::modes::pair_modes;
+use trackride_linear::{
+    LinearisationParameters, ModalAnalysis, ModalInertia, Mode, linearise, modal_analysis,
+};
+use trackride_multibody::{MultibodyModel, MultibodyOptions};
 use trackride_terrain::Profile;
 
 /// Numerical settings of the comparison.
@@ -127,7 +129,7 @@ fn find<'a>(modes: &'a [Mode], prefix: &str) -> Option<&'a Mode> {
 /// by Σ (N_k - m g) h_k (docs/MULTIBODY.md §7).
 pub fn preload_softening_n_m_per_rad(v: &Vehicle, mb: &MultibodyModel) -> f64 {
     let st = mb.statics();
-    (0..STATIONS)
+    (0..v.stations.len())
         .map(|k| {
             let s = &v.stations[k];
             let h = s.pivot_below_cg_m + s.arm_length_m * st.arm_angle_rad[k].cos();
@@ -175,13 +177,14 @@ pub fn linear_comparison(v: &Vehicle) -> Result<LinearComparison, ValidateError>
         });
     }
     let mst = mb.statics();
-    let ratio: f64 = (0..STATIONS)
+    let n = v.stations.len();
+    let ratio: f64 = (0..n)
         .map(|k| {
             (mst.arm_angle_rad[k] + mst.pitch_rad).sin()
                 / paper.statics.stations[k].arm_angle_rad.sin()
         })
         .sum::<f64>()
-        / STATIONS as f64;
+        / n as f64;
     explanations.push(Explanation {
         topic: "wheel hop",
         text: format!(
@@ -246,22 +249,26 @@ impl Observer for BounceAcc {
     }
 }
 
-fn drive<F: Formulation>(
-    f: &F,
+fn drive(
+    f: &dyn Formulation,
     prepared: &Prepared,
     profile: &Profile,
     params: &RunParameters,
     stats_from_s: f64,
     segment: usize,
 ) -> Result<FormulationRun, ValidateError> {
-    let mut builder = SummaryBuilder::new(stats_from_s, prepared.vehicle.gravity_m_s2);
+    let mut builder = SummaryBuilder::new(
+        stats_from_s,
+        prepared.vehicle.gravity_m_s2,
+        prepared.vehicle.layout,
+    );
     let mut bounce = BounceAcc {
         from_s: stats_from_s,
         values: Vec::new(),
         max_pitch: 0.0,
         max_roll: 0.0,
     };
-    let stats = run::run(
+    let stats = trackride_core::simulate::run_formulation(
         f,
         &prepared.path,
         profile,

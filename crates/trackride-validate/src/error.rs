@@ -1,6 +1,8 @@
 //! Errors of the validation crate.
 
 use trackride_core::{SimulationError, StaticError};
+use trackride_linear::LinearError;
+use trackride_multibody::MultibodyError;
 
 /// Why a validation step could not be carried out.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -8,9 +10,12 @@ pub enum ValidateError {
     /// A user-settable parameter is unusable: the field and the reason.
     #[error("`{field}`: {reason}")]
     Parameter { field: &'static str, reason: String },
-    /// The multibody formulation found no static equilibrium.
-    #[error("multibody static equilibrium: {0}")]
-    Statics(String),
+    /// The multibody formulation could not be built.
+    #[error(transparent)]
+    Multibody(#[from] MultibodyError),
+    /// The linear analysis failed.
+    #[error(transparent)]
+    Linear(#[from] LinearError),
     /// The paper formulation's static solve failed.
     #[error(transparent)]
     PaperStatics(#[from] StaticError),
@@ -20,12 +25,6 @@ pub enum ValidateError {
         formulation: &'static str,
         source: SimulationError,
     },
-    /// The state could not be linearised (a gas volume exhausted inside the finite-difference step).
-    #[error("linearisation: {0}")]
-    Linearisation(String),
-    /// An eigen-decomposition or a linear solve did not succeed.
-    #[error("linear algebra: {0}")]
-    LinearAlgebra(String),
     /// A spectrum could not be estimated.
     #[error("spectrum: {0}")]
     Spectrum(String),

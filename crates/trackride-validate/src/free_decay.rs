@@ -2,13 +2,10 @@
 //! the check that a linear mode frequency is the one the non-linear model actually rings at.
 
 use crate::error::{ValidateError, positive};
-use crate::formulation::Formulation;
-use crate::run::free_motion;
 use std::f64::consts::PI;
-use trackride_core::eom::{DOF, STATE};
 use trackride_core::integrate::AdaptiveParameters;
-use trackride_core::scenario::IntegratorChoice;
-use trackride_core::{Observer, Sample};
+use trackride_core::simulate::free_motion;
+use trackride_core::{Formulation, IntegratorChoice, Observer, Sample};
 
 /// |Σ w_n x_n e^{-2πi f n/fs}| of the Hann-windowed record at one frequency.
 fn dft_magnitude(x: &[f64], fs_hz: f64, f_hz: f64) -> f64 {
@@ -99,24 +96,25 @@ pub struct FreeDecay {
 }
 
 /// Run the experiment (Dopri5, rtol = atol = 1e-10, steps ≤ 1 ms) and return the spectrum peak, Hz.
-pub fn free_decay_peak_hz<F: Formulation>(model: &F, e: &FreeDecay) -> Result<f64, ValidateError> {
-    if e.shape.len() != DOF {
+pub fn free_decay_peak_hz(model: &dyn Formulation, e: &FreeDecay) -> Result<f64, ValidateError> {
+    let dof = model.layout().dof();
+    if e.shape.len() != dof {
         return Err(ValidateError::Parameter {
             field: "shape",
-            reason: format!("needs {DOF} components, got {}", e.shape.len()),
+            reason: format!("needs {dof} components, got {}", e.shape.len()),
         });
     }
     let amplitude = positive("amplitude", e.amplitude)?;
     let duration = positive("duration_s", e.duration_s)?;
     let rate = positive("rate_hz", e.rate_hz)?;
-    if e.coordinate >= DOF {
+    if e.coordinate >= dof {
         return Err(ValidateError::Parameter {
             field: "coordinate",
-            reason: format!("must be below {DOF}, got {}", e.coordinate),
+            reason: format!("must be below {dof}, got {}", e.coordinate),
         });
     }
     let max = e.shape.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-    let mut y0 = [0.0; STATE];
+    let mut y0 = vec![0.0; 2 * dof];
     for (y, s) in y0.iter_mut().zip(&e.shape) {
         *y = amplitude * s / max;
     }

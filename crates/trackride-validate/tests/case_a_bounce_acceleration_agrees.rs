@@ -7,7 +7,7 @@
 //! over the ISO band), three seeds each, and on the shipped calibrated case A.
 
 use trackride_core::integrate::AdaptiveParameters;
-use trackride_core::scenario::IntegratorChoice;
+use trackride_core::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Prepared, RunParameters};
 use trackride_terrain::TerrainSpec;
@@ -74,7 +74,7 @@ fn rms_bounce_acceleration_agrees_within_10_percent_on_moderate_roads() {
 fn shipped_calibrated_case_a_agrees_within_10_percent() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
     let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
-    let sc: trackride_core::ScenarioSpec =
+    let sc: trackride_scenario::ScenarioSpec =
         toml::from_str(&read("paper-calibrated-case-a.toml")).unwrap();
     let sc = sc.validate().unwrap();
     let vs: VehicleSpec = toml::from_str(&read(sc.vehicle.to_str().unwrap())).unwrap();

@@ -9,9 +9,9 @@
 //! each must match the ratio sin(γ_k + θ)_multibody / sin ρ_k,paper within 0.5 %.
 
 use trackride_core::Prepared;
-use trackride_core::vehicle::{PerStation, STATIONS, StationId, Vehicle, VehicleSpec};
+use trackride_core::vehicle::{PerStation, Vehicle, VehicleSpec};
 use trackride_validate::compare::linear_comparison;
-use trackride_validate::{MultibodyModel, MultibodyOptions};
+use trackride_multibody::{MultibodyModel, MultibodyOptions};
 
 fn check_pairs(v: &Vehicle, skip_roll: bool) -> Vec<(String, f64, f64)> {
     let c = linear_comparison(v).unwrap();
@@ -25,9 +25,7 @@ fn check_pairs(v: &Vehicle, skip_roll: bool) -> Vec<(String, f64, f64)> {
             continue;
         }
         if let Some(station) = p.paper_label.strip_prefix("wheel hop ") {
-            let k = (0..STATIONS)
-                .find(|k| StationId::from_index(*k).to_string() == station)
-                .unwrap();
+            let k = v.layout.parse(station).unwrap();
             let st = mb.statics();
             let ratio = (st.arm_angle_rad[k] + st.pitch_rad).sin()
                 / paper.statics.stations[k].arm_angle_rad.sin();
@@ -94,7 +92,8 @@ fn roll_agrees_when_the_wheel_centres_are_at_cg_height() {
         .unwrap()
         .model
         .static_arm_angles();
-    spec.stations.pivot_below_cg_m = PerStation(std::array::from_fn(|k| -0.55 * rho[k].cos()));
+    let below: Vec<f64> = rho.iter().map(|r| -0.55 * r.cos()).collect();
+    spec.stations.pivot_below_cg_m = PerStation::from_stations(&below);
     let v = spec.validate().unwrap();
     check_pairs(&v, false);
 }

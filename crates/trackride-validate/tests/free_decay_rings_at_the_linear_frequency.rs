@@ -6,12 +6,11 @@
 use trackride_core::Prepared;
 use trackride_core::vehicle::{PerStation, VehicleSpec};
 use trackride_validate::free_decay::{FreeDecay, free_decay_peak_hz};
-use trackride_validate::{
-    Formulation, LinearisationParameters, ModalInertia, MultibodyModel, MultibodyOptions,
-    linearise, modal_analysis,
-};
+use trackride_core::Formulation;
+use trackride_linear::{LinearisationParameters, ModalInertia, linearise, modal_analysis};
+use trackride_multibody::{MultibodyModel, MultibodyOptions};
 
-fn check<F: Formulation>(f: &F, w: &ModalInertia) {
+fn check(f: &dyn Formulation, w: &ModalInertia) {
     let m = modal_analysis(
         &linearise(f, &LinearisationParameters::default()).unwrap(),
         w,
@@ -81,7 +80,7 @@ fn check<F: Formulation>(f: &F, w: &ModalInertia) {
 #[test]
 fn both_formulations_ring_at_their_linear_frequencies() {
     let mut spec = VehicleSpec::default();
-    spec.damper.coefficient_n_s_per_m = PerStation::uniform(0.0);
+    spec.damper.coefficient_n_s_per_m = Some(PerStation::uniform(0.0));
     let v = spec.validate().unwrap();
     let p = Prepared::new(v.clone()).unwrap();
     let w = ModalInertia::of_vehicle(&v, &p.model.static_arm_angles());

@@ -6,7 +6,7 @@
 
 use trackride_core::Prepared;
 use trackride_core::vehicle::VehicleSpec;
-use trackride_validate::{LinearisationParameters, ModalInertia, linearise, modal_analysis};
+use trackride_linear::{LinearisationParameters, ModalInertia, linearise, modal_analysis};
 
 #[test]
 fn paper_formulation_has_the_model_md_mode_frequencies() {

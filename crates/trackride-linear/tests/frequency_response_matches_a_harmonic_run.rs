@@ -7,12 +7,12 @@
 
 use std::f64::consts::PI;
 use trackride_core::integrate::AdaptiveParameters;
-use trackride_core::scenario::IntegratorChoice;
+use trackride_core::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Observer, Prepared, RunParameters, Sample};
 use trackride_terrain::Profile;
-use trackride_validate::response::{TerrainInput, driver_response};
-use trackride_validate::{LinearisationParameters, linearise};
+use trackride_linear::response::{TerrainInput, driver_response};
+use trackride_linear::{LinearisationParameters, linearise};
 
 struct Driver(Vec<(f64, f64)>);
 impl Observer for Driver {

@@ -1,0 +1,17 @@
+//! trackride-scenario: a run as users describe it. The scenario file and its validation
+//! (`spec`), the choice of equations (`model`: the paper's or the multibody reference), and
+//! the one path from a scenario to a finished run with its summary and ride comfort (`run`),
+//! which the command line, the studies, the ride-limit searches, the validation and the
+//! bindings all take.
+
+mod error;
+pub mod model;
+pub mod run;
+pub mod spec;
+
+pub use error::RunError;
+pub use model::Equations;
+pub use run::{RunOutput, ScenarioRun};
+pub use spec::{
+    IntegratorSpec, MethodSpec, ModelKind, OutputSpec, Scenario, ScenarioSpec, relative_tolerance,
+};

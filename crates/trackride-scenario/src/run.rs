@@ -1,0 +1,147 @@
+//! The one path from a scenario to a finished run, shared by every front end: the prepared
+//! vehicle (statics), the equations the scenario names, the terrain, the run with the caller's
+//! observers, the Table-2 summary, and the ride comfort of the driver's acceleration.
+
+use crate::model::Equations;
+use crate::{RunError, Scenario};
+use trackride_comfort::report::{ComfortReport, vertical_comfort};
+use trackride_core::vehicle::Vehicle;
+use trackride_core::{
+    Formulation, Observer, Prepared, RunParameters, RunStats, Summary, SummaryBuilder,
+};
+use trackride_terrain::{Profile, TerrainProfiles};
+
+/// A scenario made ready to run: vehicle in equilibrium, equations built, terrain generated.
+#[derive(Clone, Debug)]
+pub struct ScenarioRun {
+    pub scenario: Scenario,
+    pub prepared: Prepared,
+    pub equations: Equations,
+    /// The road before and after enveloping.
+    pub profiles: TerrainProfiles,
+    pub params: RunParameters,
+    /// Statistics start once every wheel is past the fade-in ramp, s.
+    pub statistics_from_s: f64,
+}
+
+/// What a finished run gives.
+#[derive(Clone, Debug)]
+pub struct RunOutput {
+    pub summary: Summary,
+    /// The driver's comfort report, or why the record could not give one (it needs ≥ 4.4 s).
+    pub comfort: Result<ComfortReport, String>,
+    /// The driver's vertical acceleration over the statistics window, m/s² (empty when the
+    /// run kept statistics only).
+    pub driver_acc_m_s2: Vec<f64>,
+    pub stats: RunStats,
+}
+
+impl ScenarioRun {
+    /// Prepare `scenario` for `vehicle`; `measured` is the profile of a measured terrain.
+    pub fn new(
+        scenario: Scenario,
+        vehicle: Vehicle,
+        measured: Option<&Profile>,
+    ) -> Result<ScenarioRun, RunError> {
+        let prepared = Prepared::new(vehicle)?;
+        Self::from_prepared(scenario, prepared, measured)
+    }
+
+    /// As `new`, for a vehicle already in equilibrium.
+    pub fn from_prepared(
+        scenario: Scenario,
+        prepared: Prepared,
+        measured: Option<&Profile>,
+    ) -> Result<ScenarioRun, RunError> {
+        let statistics_from_s =
+            prepared.statistics_start_s(scenario.terrain.ramp_m, scenario.speed_m_s);
+        if statistics_from_s >= scenario.duration_s {
+            return Err(RunError::TooShort {
+                duration_s: scenario.duration_s,
+                ramp_m: scenario.terrain.ramp_m,
+                statistics_from_s,
+            });
+        }
+        let equations = Equations::build(scenario.model, &prepared)?;
+        let length = prepared.terrain_length_m(scenario.speed_m_s, scenario.duration_s);
+        let profiles = scenario.terrain.build(length, measured)?;
+        let params = RunParameters {
+            speed_m_s: scenario.speed_m_s,
+            duration_s: scenario.duration_s,
+            output_rate_hz: scenario.output_rate_hz,
+            integrator: scenario.integrator,
+        };
+        Ok(ScenarioRun {
+            scenario,
+            prepared,
+            equations,
+            profiles,
+            params,
+            statistics_from_s,
+        })
+    }
+
+    /// The formulation this run integrates.
+    pub fn formulation(&self) -> &dyn Formulation {
+        self.equations.formulation(&self.prepared)
+    }
+
+    /// A summary builder for this run's statistics window (keeping the driver's record).
+    pub fn summary_builder(&self) -> SummaryBuilder {
+        SummaryBuilder::new(
+            self.statistics_from_s,
+            self.prepared.vehicle.gravity_m_s2,
+            self.prepared.vehicle.layout,
+        )
+    }
+
+    /// Length of the driver's record the comfort analysis will get (for planning it ahead).
+    pub fn comfort_samples(&self) -> usize {
+        self.summary_builder()
+            .kept_samples(self.params.duration_s, self.params.output_rate_hz)
+    }
+
+    /// Run from rest over the enveloped road; `observer` sees every sample.
+    pub fn run(&self, observer: &mut dyn Observer) -> Result<RunOutput, RunError> {
+        let mut builder = self.summary_builder();
+        self.run_with(&mut builder, observer)
+    }
+
+    /// As `run`, keeping only the statistics (constant memory however long the run; no
+    /// comfort report).
+    pub fn run_statistics(&self, observer: &mut dyn Observer) -> Result<RunOutput, RunError> {
+        let mut builder = SummaryBuilder::statistics_only(
+            self.statistics_from_s,
+            self.prepared.vehicle.gravity_m_s2,
+            self.prepared.vehicle.layout,
+        );
+        self.run_with(&mut builder, observer)
+    }
+
+    fn run_with(
+        &self,
+        builder: &mut SummaryBuilder,
+        observer: &mut dyn Observer,
+    ) -> Result<RunOutput, RunError> {
+        let stats = trackride_core::simulate::run_formulation(
+            self.formulation(),
+            &self.prepared.path,
+            &self.profiles.enveloped,
+            &self.params,
+            &mut (&mut *builder, observer),
+        )?;
+        let summary = builder.finish();
+        let driver_acc_m_s2 = builder.take_driver_acc();
+        let comfort = if driver_acc_m_s2.is_empty() {
+            Err("statistics only: no driver record kept".to_string())
+        } else {
+            vertical_comfort(&driver_acc_m_s2, self.params.output_rate_hz).map_err(|e| e.to_string())
+        };
+        Ok(RunOutput {
+            summary,
+            comfort,
+            driver_acc_m_s2,
+            stats,
+        })
+    }
+}
