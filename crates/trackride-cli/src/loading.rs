@@ -4,8 +4,9 @@
 use crate::files::Input;
 use anyhow::{Context, Result, anyhow};
 use std::path::{Path, PathBuf};
+use trackride_core::Prepared;
 use trackride_core::vehicle::{Vehicle, VehicleSpec};
-use trackride_core::{Prepared, Scenario, ScenarioSpec};
+use trackride_scenario::{Scenario, ScenarioSpec};
 use trackride_terrain::Profile;
 
 /// The built-in copies of the shipped paper examples.

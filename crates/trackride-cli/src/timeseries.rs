@@ -16,53 +16,28 @@ use std::io::Write;
 use std::path::Path;
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
-use trackride_core::vehicle::{STATIONS, StationId};
 use trackride_core::{Observer, Sample};
+use trackride_scenario::SeriesLayout;
 
-/// Column names, in order.
-pub fn header() -> Vec<String> {
-    let mut h: Vec<String> = [
-        "t",
-        "distance",
-        "bounce",
-        "pitch",
-        "roll",
-        "bounce_acc",
-        "pitch_acc",
-        "roll_acc",
-        "driver_acc",
-        "driver_disp",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    for (what, unit) in [
-        ("arm_angle", "rad"),
-        ("pad_force", "n"),
-        ("gas_pressure", "bar"),
-        ("road", "m"),
-    ] {
-        h.extend(StationId::all().map(|id| format!("{what}_{id}_{unit}")));
-    }
-    h
-}
-
-/// Values per row, in `header()` order.
-const COLUMNS: usize = 10 + 4 * STATIONS;
 /// Rows handed to the writer thread at a time.
 const BATCH_ROWS: usize = 512;
 /// Batches in flight: bounds the memory however long the run.
 const BATCHES_IN_FLIGHT: usize = 4;
 /// Longest text of `t` or `distance` (ryu's f64 text, e.g. `-1.2345678901234567e-308`).
 const EXACT_LONGEST: usize = 24;
-/// Bytes a row of text may take, with its separators and the room `decimal::write_list` needs.
-const ROW_BYTES: usize = 2 * (EXACT_LONGEST + 1) + decimal::list_bytes(COLUMNS - 2);
+
+/// Bytes a row of `columns` values may take as text, with its separators and the room
+/// `decimal::write_list` needs.
+fn row_bytes(columns: usize) -> usize {
+    2 * (EXACT_LONGEST + 1) + decimal::list_bytes(columns - 2)
+}
 
 /// Streams samples to a CSV file. The simulation thread only copies each sample's numbers into
 /// a batch; a writer thread formats them (module doc) and writes each batch as one block, so
 /// formatting runs beside the integration instead of after it. Batches are recycled: no
 /// allocation per row and memory bounded by `BATCHES_IN_FLIGHT`.
 pub struct TimeseriesCsv {
+    layout: SeriesLayout,
     batch: Vec<f64>,
     full: Option<SyncSender<Vec<f64>>>,
     empty: Receiver<Vec<f64>>,
@@ -70,17 +45,20 @@ pub struct TimeseriesCsv {
 }
 
 impl TimeseriesCsv {
-    pub fn create(path: &Path) -> Result<TimeseriesCsv> {
+    /// A file for the columns of `layout` (`SeriesLayout::new` of the run's vehicle).
+    pub fn create(path: &Path, layout: SeriesLayout) -> Result<TimeseriesCsv> {
         let mut file = AtomicFile::create(path)?;
-        writeln!(file.file(), "{}", header().join(","))?;
+        writeln!(file.file(), "{}", layout.names().join(","))?;
+        let columns = layout.len();
         let (full, batches) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT);
         let (recycle, empty) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT + 2);
         let writer = std::thread::Builder::new()
             .name("timeseries.csv".into())
-            .spawn(move || write_batches(file, batches, recycle))
+            .spawn(move || write_batches(file, columns, batches, recycle))
             .context("cannot start the timeseries writer thread")?;
         Ok(TimeseriesCsv {
-            batch: Vec::with_capacity(BATCH_ROWS * COLUMNS),
+            layout,
+            batch: Vec::with_capacity(BATCH_ROWS * columns),
             full: Some(full),
             empty,
             writer: Some(writer),
@@ -105,7 +83,7 @@ impl TimeseriesCsv {
         let next = self
             .empty
             .try_recv()
-            .unwrap_or_else(|_| Vec::with_capacity(BATCH_ROWS * COLUMNS));
+            .unwrap_or_else(|_| Vec::with_capacity(BATCH_ROWS * self.layout.len()));
         let batch = std::mem::replace(&mut self.batch, next);
         if let Some(tx) = &self.full {
             // a failed send means the writer stopped on an I/O error, reported by `commit`
@@ -128,6 +106,7 @@ impl Drop for TimeseriesCsv {
 
 fn write_batches(
     mut file: AtomicFile,
+    columns: usize,
     batches: Receiver<Vec<f64>>,
     recycle: SyncSender<Vec<f64>>,
 ) -> std::io::Result<AtomicFile> {
@@ -136,7 +115,7 @@ fn write_batches(
     // whole batches go straight to the file, past the (then empty) buffer: one copy less
     file.file().flush()?;
     for mut batch in batches {
-        let len = format_rows(&batch, &mut text, &mut exact);
+        let len = format_rows(&batch, columns, &mut text, &mut exact);
         file.file().get_mut().write_all(&text[..len])?;
         batch.clear();
         let _ = recycle.try_send(batch);
@@ -144,15 +123,21 @@ fn write_batches(
     Ok(file)
 }
 
-/// Formats whole rows of `values` as CSV lines into `text` (grown if needed) and returns the
-/// length of the text.
-fn format_rows(values: &[f64], text: &mut Vec<u8>, exact: &mut ryu::Buffer) -> usize {
-    let rows = values.len() / COLUMNS;
-    if text.len() < rows * ROW_BYTES {
-        text.resize(rows * ROW_BYTES, 0);
+/// Formats whole rows of `columns` values as CSV lines into `text` (grown if needed) and
+/// returns the length of the text.
+fn format_rows(
+    values: &[f64],
+    columns: usize,
+    text: &mut Vec<u8>,
+    exact: &mut ryu::Buffer,
+) -> usize {
+    let rows = values.len() / columns;
+    let row_bytes = row_bytes(columns);
+    if text.len() < rows * row_bytes {
+        text.resize(rows * row_bytes, 0);
     }
     let mut pos = 0;
-    for row in values.chunks_exact(COLUMNS) {
+    for row in values.chunks_exact(columns) {
         // t and distance in full (module doc)
         for &x in &row[..2] {
             let s = exact.format(x).as_bytes();
@@ -168,28 +153,8 @@ fn format_rows(values: &[f64], text: &mut Vec<u8>, exact: &mut ryu::Buffer) -> u
 
 impl Observer for TimeseriesCsv {
     fn observe(&mut self, s: &Sample<'_>) {
-        let q = s.state;
-        let a = s.accelerations;
-        self.batch.extend_from_slice(&[
-            s.t_s,
-            s.distance_m,
-            q[0],
-            q[1],
-            q[2],
-            a[0],
-            a[1],
-            a[2],
-            s.driver_acc_m_s2,
-            s.driver_disp_m,
-        ]);
-        self.batch
-            .extend(s.stations.iter().map(|st| st.arm_angle_rad));
-        self.batch
-            .extend(s.stations.iter().map(|st| st.contact_force_n));
-        self.batch
-            .extend(s.stations.iter().map(|st| st.gas_gauge_pressure_pa * 1e-5));
-        self.batch.extend_from_slice(s.road_m);
-        if self.batch.len() >= BATCH_ROWS * COLUMNS {
+        self.layout.push_row(s, &mut self.batch);
+        if self.batch.len() >= BATCH_ROWS * self.layout.len() {
             self.send();
         }
     }
@@ -198,13 +163,25 @@ impl Observer for TimeseriesCsv {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use trackride_core::eom::{DOF, STATE, StationState};
+    use trackride_core::StationState;
+    use trackride_core::vehicle::VehicleSpec;
+
+    /// The paper tank's layout: 14 stations, 17 degrees of freedom.
+    const STATIONS: usize = 14;
+    const DOF: usize = 17;
+    const STATE: usize = 34;
+
+    fn paper_layout() -> SeriesLayout {
+        SeriesLayout::new(&VehicleSpec::default().validate().unwrap())
+    }
 
     #[test]
     fn rows_round_trip_in_header_order_across_batches() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.csv");
-        let mut csv = TimeseriesCsv::create(&path).unwrap();
+        let layout = paper_layout();
+        let columns = layout.len();
+        let mut csv = TimeseriesCsv::create(&path, layout.clone()).unwrap();
         let rows = BATCH_ROWS * 2 + 7;
         for i in 0..rows {
             let x = i as f64;
@@ -214,6 +191,7 @@ mod tests {
                 arm_angle_rad: 0.5,
                 contact_force_n: x * 3.0,
                 gas_gauge_pressure_pa: 2e6,
+                damper_power_w: x * 1e-7,
                 ..Default::default()
             }; STATIONS];
             let mut road = [x * 1e-7; STATIONS];
@@ -233,7 +211,7 @@ mod tests {
         csv.commit().unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         let mut lines = text.lines();
-        assert_eq!(lines.next().unwrap(), header().join(","));
+        assert_eq!(lines.next().unwrap(), layout.names().join(","));
         let body: Vec<&str> = lines.collect();
         assert_eq!(body.len(), rows);
         let close = |got: f64, want: f64| {
@@ -244,7 +222,7 @@ mod tests {
         };
         for (i, l) in body.iter().enumerate() {
             let v: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
-            assert_eq!(v.len(), COLUMNS);
+            assert_eq!(v.len(), columns);
             let x = i as f64;
             assert_eq!(v[0], x / 500.0, "t reads back exactly");
             assert_eq!(v[1], distance(x), "distance reads back exactly");
@@ -253,8 +231,8 @@ mod tests {
             close(v[8], 1.0 / (x + 3.0));
             assert_eq!(v[10 + STATIONS], x * 3.0);
             assert_eq!(v[10 + 2 * STATIONS], 20.0);
-            close(v[COLUMNS - 1], x * 1e-7);
-            close(v[COLUMNS - STATIONS], -x - 0.456_789_123);
+            close(v[columns - 1], x * 1e-7);
+            close(v[10 + 3 * STATIONS], -x - 0.456_789_123);
         }
     }
 
@@ -267,7 +245,7 @@ mod tests {
     fn dropping_without_commit_leaves_no_file() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.csv");
-        drop(TimeseriesCsv::create(&path).unwrap());
+        drop(TimeseriesCsv::create(&path, paper_layout()).unwrap());
         assert_eq!(
             std::fs::read_dir(dir.path()).unwrap().count(),
             0,
@@ -281,6 +259,9 @@ mod tests {
     #[ignore = "a measurement, not a check"]
     fn writer_speed() {
         let rows = 50_000;
+        let layout = paper_layout();
+        const COLUMNS: usize = 10 + 5 * STATIONS;
+        assert_eq!(layout.len(), COLUMNS);
         let mut values = Vec::with_capacity(rows * COLUMNS);
         let mut r = 0x2545_f491_4f6c_dd1du64;
         let mut noise = move || {
@@ -293,7 +274,7 @@ mod tests {
             let t = i as f64 / 500.0;
             values.extend([t, t * 9.722_222_222_222_222]);
             values.extend((0..8).map(|_| noise() * 2.0));
-            for scale in [0.5, 1e5, 1e2, 0.3] {
+            for scale in [0.5, 1e5, 1e2, 0.3, 1e3] {
                 values.extend((0..STATIONS).map(|_| {
                     let v = noise() * scale + scale;
                     if scale == 1e5 && v < 2e4 { 0.0 } else { v }
@@ -308,7 +289,7 @@ mod tests {
             let t0 = std::time::Instant::now();
             bytes = 0;
             for batch in values.chunks(BATCH_ROWS * COLUMNS) {
-                bytes += format_rows(batch, &mut text, &mut exact);
+                bytes += format_rows(batch, COLUMNS, &mut text, &mut exact);
             }
             format_s.push(t0.elapsed().as_secs_f64());
         }
@@ -318,7 +299,8 @@ mod tests {
             // a new file each time: a rename over an existing file costs more than the
             // writing on ext4, which starts the replaced file's writeback in the rename
             let t0 = std::time::Instant::now();
-            let mut csv = TimeseriesCsv::create(&dir.path().join(format!("{i}.csv"))).unwrap();
+            let path = dir.path().join(format!("{i}.csv"));
+            let mut csv = TimeseriesCsv::create(&path, layout.clone()).unwrap();
             for batch in values.chunks(BATCH_ROWS * COLUMNS) {
                 csv.batch.extend_from_slice(batch);
                 csv.send();

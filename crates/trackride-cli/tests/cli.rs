@@ -164,7 +164,7 @@ fn a_negative_mass_names_the_key_and_station() {
     let o = trackride(&["static", v.to_str().unwrap()], tmp.path());
     fails_with(
         &o,
-        &["v.toml", "stations.unsprung_mass_kg", "L3", "positive"],
+        &["v.toml", "stations.unsprung_mass_kg", "L3", "plausible range"],
     );
     // the same error through a scenario leaves no output behind
     let s = scenario(tmp.path(), &v, "");
@@ -192,7 +192,7 @@ fn a_bad_scenario_value_and_a_wrong_list_length_are_named() {
     );
     fails_with(
         &trackride(&["static", v.to_str().unwrap()], tmp.path()),
-        &["v.toml", "6 values", "7 stations"],
+        &["v.toml", "6 values", "has 7"],
     );
 }
 

@@ -3,10 +3,16 @@
 //! the same with the terrain / integration / post-processing split.
 
 use divan::{Bencher, black_box};
-use trackride_core::eom::{DOF, STATE, StationState, naive};
-use trackride_core::scenario::IntegratorChoice;
-use trackride_core::vehicle::{STATIONS, VehicleSpec};
-use trackride_core::{Observer, Prepared, Recorder, RunParameters, Sample, SummaryBuilder};
+use trackride_core::eom::{Excitation, StationState, naive};
+use trackride_core::vehicle::{Layout, VehicleSpec};
+use trackride_core::{
+    IntegratorChoice, Observer, Prepared, Recorder, RunParameters, Sample, SummaryBuilder,
+};
+
+/// The paper tank: 14 stations, 17 degrees of freedom, 34 states.
+const STATIONS: usize = 14;
+const DOF: usize = 17;
+const STATE: usize = 34;
 use trackride_terrain::TerrainSpec;
 
 fn main() {
@@ -31,7 +37,12 @@ fn rhs_arrow(b: Bencher) {
     let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
     b.bench_local(|| {
         p.model
-            .accelerations(black_box(&y), black_box(&road), &mut qdd, &mut out)
+            .accelerations(
+                black_box(&y),
+                &Excitation::road(black_box(&road)),
+                &mut qdd,
+                &mut out,
+            )
             .expect("in travel");
         black_box(&qdd);
     });
@@ -46,7 +57,7 @@ fn rhs_naive_dense_lu(b: Bencher) {
         naive::accelerations(
             &p.model,
             black_box(&y),
-            black_box(&road),
+            &Excitation::road(black_box(&road)),
             &mut qdd,
             &mut out,
         )
@@ -56,7 +67,7 @@ fn rhs_naive_dense_lu(b: Bencher) {
 }
 
 /// One recorded state [q, q̇] and the road under each wheel.
-type StateAndRoad = ([f64; STATE], [f64; STATIONS]);
+type StateAndRoad = (Vec<f64>, Vec<f64>);
 
 /// States and road heights of the first 4 s of case A on its default road (flying, landing):
 /// a realistic mix of lift-off and suspension travel for the evaluation benchmarks.
@@ -95,7 +106,12 @@ fn rhs_arrow_recorded_states(b: Bencher) {
         let (y, road) = &states[i % states.len()];
         i += 1;
         p.model
-            .accelerations(black_box(y), black_box(road), &mut qdd, &mut out)
+            .accelerations(
+                black_box(y),
+                &Excitation::road(black_box(road)),
+                &mut qdd,
+                &mut out,
+            )
             .expect("in travel");
         black_box(&qdd);
     });
@@ -110,11 +126,17 @@ fn rhs_arrow_chained(b: Bencher) {
     let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
     let mut i = 0;
     b.bench_local(|| {
-        let (mut y, road) = states[i % states.len()];
+        let (y, road) = &states[i % states.len()];
+        let mut y = y.clone();
         i += 1;
         y[0] += black_box(0.0) * qdd[DOF - 1];
         p.model
-            .accelerations(black_box(&y), black_box(&road), &mut qdd, &mut out)
+            .accelerations(
+                black_box(&y),
+                &Excitation::road(black_box(road)),
+                &mut qdd,
+                &mut out,
+            )
             .expect("in travel");
         black_box(&out);
     });
@@ -128,8 +150,14 @@ fn rhs_naive_recorded_states(b: Bencher) {
     b.bench_local(|| {
         let (y, road) = &states[i % states.len()];
         i += 1;
-        naive::accelerations(&p.model, black_box(y), black_box(road), &mut qdd, &mut out)
-            .expect("in travel");
+        naive::accelerations(
+            &p.model,
+            black_box(y),
+            &Excitation::road(black_box(road)),
+            &mut qdd,
+            &mut out,
+        )
+        .expect("in travel");
         black_box(&qdd);
     });
 }
@@ -166,7 +194,7 @@ fn simulate_5s_moderate_road(b: Bencher) {
         }),
     };
     b.bench_local(|| {
-        let mut s = SummaryBuilder::new(3.0, 9.81);
+        let mut s = SummaryBuilder::new(3.0, 9.81, Layout::PAPER);
         p.run(&profiles.enveloped, &params, &mut (&mut s, Discard))
             .expect("run");
         black_box(s.finish().driver_acc_rms_g)

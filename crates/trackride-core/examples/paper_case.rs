@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release -p trackride-core --example paper_case`
 
-use trackride_core::scenario::IntegratorChoice;
+use trackride_core::IntegratorChoice;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Prepared, RunParameters};
 use trackride_terrain::TerrainSpec;

@@ -444,10 +444,14 @@ impl Model {
                 // SAFETY: `simd` names a build only when the CPU reports its features
                 // (`Simd::detect`).
                 Simd::Avx512 => {
-                    return unsafe { self.accelerations_avx512::<L, N, D, S>(y, road, a_x, qdd, out) };
+                    return unsafe {
+                        self.accelerations_avx512::<L, N, D, S>(y, road, a_x, qdd, out)
+                    };
                 }
                 Simd::Avx2 => {
-                    return unsafe { self.accelerations_avx2::<L, N, D, S>(y, road, a_x, qdd, out) };
+                    return unsafe {
+                        self.accelerations_avx2::<L, N, D, S>(y, road, a_x, qdd, out)
+                    };
                 }
                 Simd::Portable => {}
             }
@@ -539,8 +543,7 @@ impl Model {
         });
         let p = if self.any_gas {
             let [arm_r, ratio] = per_lane!(L, |k| {
-                let (arm_r, ratio, exhausted) =
-                    c.gas_unit(k, angles[0][k], sin_g[k], cos_g[k]);
+                let (arm_r, ratio, exhausted) = c.gas_unit(k, angles[0][k], sin_g[k], cos_g[k]);
                 unusual |= exhausted | !fast_math::powf_in_range(ratio, c.n_ride[k]);
                 [arm_r, ratio]
             });
@@ -984,10 +987,15 @@ mod tests {
         mixed.damper.coefficient_n_m_s_per_rad = Some(PerStation::uniform(2.5e4));
         vec![
             ("paper", VehicleSpec::default().validate().unwrap()),
-            ("m113", file(include_str!("../../../examples/m113-vehicle.toml"))),
+            (
+                "m113",
+                file(include_str!("../../../examples/m113-vehicle.toml")),
+            ),
             (
                 "ifv",
-                file(include_str!("../../../examples/hypothetical-ifv-vehicle.toml")),
+                file(include_str!(
+                    "../../../examples/hypothetical-ifv-vehicle.toml"
+                )),
             ),
             ("mixed", mixed.validate().unwrap()),
         ]
@@ -1094,8 +1102,7 @@ mod tests {
                 let (q1, o1) = eval(&m, &y, &road);
                 let mut q2 = vec![0.0; 3 + n];
                 let mut o2 = vec![StationState::default(); n];
-                naive::accelerations(&m, &y, &Excitation::road(&road), &mut q2, &mut o2)
-                    .unwrap();
+                naive::accelerations(&m, &y, &Excitation::road(&road), &mut q2, &mut o2).unwrap();
                 let big = q2.iter().fold(0.0f64, |s, v| s.max(v.abs()));
                 for i in 0..q1.len() {
                     assert!(
@@ -1111,10 +1118,19 @@ mod tests {
                     // (the contact force is the small difference of the static load and the
                     // pad force: 1e-12 of the static load)
                     let load = 1e5;
-                    assert!(close(a.contact_force_n, b.contact_force_n, load), "{a:?} {b:?}");
+                    assert!(
+                        close(a.contact_force_n, b.contact_force_n, load),
+                        "{a:?} {b:?}"
+                    );
                     assert!(close(a.gas_gauge_pressure_pa, b.gas_gauge_pressure_pa, 1.0));
-                    assert!(close(a.spring_torque_n_m, b.spring_torque_n_m, 1.0), "{a:?} {b:?}");
-                    assert!(close(a.damper_power_w, b.damper_power_w, 1e-9), "{a:?} {b:?}");
+                    assert!(
+                        close(a.spring_torque_n_m, b.spring_torque_n_m, 1.0),
+                        "{a:?} {b:?}"
+                    );
+                    assert!(
+                        close(a.damper_power_w, b.damper_power_w, 1e-9),
+                        "{a:?} {b:?}"
+                    );
                     assert_eq!(
                         (a.on_rebound_stop, a.on_bump_stop, a.lifted_off),
                         (b.on_rebound_stop, b.on_bump_stop, b.lifted_off)
@@ -1126,7 +1142,11 @@ mod tests {
 
     /// Everything an evaluation produces, as bits (NaN payloads included), with sentinel
     /// outputs so that "left untouched" is visible too.
-    type Evaluation = (Result<(), GasExhausted>, Vec<u64>, Vec<([u64; 5], bool, bool, bool)>);
+    type Evaluation = (
+        Result<(), GasExhausted>,
+        Vec<u64>,
+        Vec<([u64; 5], bool, bool, bool)>,
+    );
 
     const SENTINEL: StationState = StationState {
         arm_angle_rad: 7.0,
@@ -1236,8 +1256,7 @@ mod tests {
                 fallbacks += usize::from(!in_range);
                 for simd in builds() {
                     let built = with_build(&m, simd);
-                    let vector =
-                        evaluation(&m, |q, o| built.accelerations(y, &excitation, q, o));
+                    let vector = evaluation(&m, |q, o| built.accelerations(y, &excitation, q, o));
                     assert_eq!(portable, vector, "{name} case {case}, {simd:?}");
                 }
             }

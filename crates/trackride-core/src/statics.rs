@@ -253,7 +253,9 @@ pub fn solve(v: &Vehicle) -> Result<StaticSolution, StaticError> {
         if stops.on_bump(gamma) {
             let remedy = match s.spring.kind() {
                 "hydro-gas" => "the charging pressure is too low for the load",
-                _ => "the bar is too soft for the load (raise bar_rate_n_m_per_rad or lower bar_free_angle_deg)",
+                _ => {
+                    "the bar is too soft for the load (raise bar_rate_n_m_per_rad or lower bar_free_angle_deg)"
+                }
             };
             return Err(StaticError::Station {
                 station: s.id.to_string(),

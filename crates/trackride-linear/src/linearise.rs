@@ -52,10 +52,7 @@ impl Linearisation {
 }
 
 /// The derivative of (q̈, a_d) at the static state: one column per perturbed input.
-fn jacobians(
-    f: &dyn Formulation,
-    h: f64,
-) -> Result<(DMatrix<f64>, DMatrix<f64>), LinearError> {
+fn jacobians(f: &dyn Formulation, h: f64) -> Result<(DMatrix<f64>, DMatrix<f64>), LinearError> {
     let layout = f.layout();
     let (n, dof) = (layout.count(), layout.dof());
     let state = 2 * dof;

@@ -239,10 +239,7 @@ fn eigenvectors(a: &DMatrix<C64>, lambdas: &[C64]) -> Result<Vec<DVector<C64>>, 
 }
 
 /// Damped and undamped modes of a linearised formulation.
-pub fn modal_analysis(
-    lin: &Linearisation,
-    w: &ModalInertia,
-) -> Result<ModalAnalysis, LinearError> {
+pub fn modal_analysis(lin: &Linearisation, w: &ModalInertia) -> Result<ModalAnalysis, LinearError> {
     // damped: the state matrix
     let a = &lin.state_matrix;
     let dof = lin.dof();

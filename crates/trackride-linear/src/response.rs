@@ -97,9 +97,10 @@ pub fn driver_response(
         let u = input.vector(omega, stations);
         let rhs = &b * &u;
         let m = DMatrix::<C64>::identity(states, states) * C64::new(0.0, omega) - &a;
-        let x = m.lu().solve(&rhs).ok_or_else(|| {
-            LinearError::LinearAlgebra(format!("jωI - A is singular at {f} Hz"))
-        })?;
+        let x = m
+            .lu()
+            .solve(&rhs)
+            .ok_or_else(|| LinearError::LinearAlgebra(format!("jωI - A is singular at {f} Hz")))?;
         let h = c.dot(&x) + d.dot(&u);
         out.acceleration_gain_m_s2_per_m.push(h.norm());
         out.transmissibility.push(h.norm() / (omega * omega));

@@ -6,13 +6,13 @@
 //! the displacement transmissibility tends to 1.
 
 use std::f64::consts::PI;
-use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::IntegratorChoice;
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Observer, Prepared, RunParameters, Sample};
-use trackride_terrain::Profile;
 use trackride_linear::response::{TerrainInput, driver_response};
 use trackride_linear::{LinearisationParameters, linearise};
+use trackride_terrain::Profile;
 
 struct Driver(Vec<(f64, f64)>);
 impl Observer for Driver {

@@ -5,10 +5,11 @@
 use crate::course::Course;
 use crate::error::{MobilityError, invalid, positive};
 use crate::search::{Limit, LimitSearch};
+use trackride_core::IntegratorChoice;
 use trackride_core::integrate::AdaptiveParameters;
-use trackride_core::scenario::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
-use trackride_core::{Observer, Prepared, RunParameters, Sample, SimulationError};
+use trackride_core::{Observer, RunParameters, Sample, SimulationError};
+use trackride_scenario::VehicleModel;
 
 /// The NRMM absorbed-power ride limit, W.
 pub const SIX_WATTS: f64 = 6.0;
@@ -79,7 +80,7 @@ impl AbsorbedPowerParameters {
     /// Driver's absorbed power on `course` at `speed_kmh`.
     pub fn absorbed_power(
         &self,
-        prepared: &Prepared,
+        vehicle: &VehicleModel,
         course: &Course,
         speed_kmh: f64,
     ) -> Result<AbsorbedPower, MobilityError> {
@@ -95,12 +96,12 @@ impl AbsorbedPowerParameters {
         };
         let mut per_seed_w = Vec::with_capacity(runs.len());
         for (terrain, measured) in runs {
-            let from_s = prepared.statistics_start_s(terrain.ramp_m, v);
+            let from_s = vehicle.prepared.statistics_start_s(terrain.ramp_m, v);
             let duration_s = from_s + self.statistics_s;
             let length_m = match measured {
                 // A measured course limits the run to its length.
                 Some(p) => p.length_m(),
-                None => prepared.terrain_length_m(v, duration_s),
+                None => vehicle.prepared.terrain_length_m(v, duration_s),
             };
             // Half a metre short of the end, so the run never asks past the last sample.
             let duration_s = duration_s.min((length_m - 0.5) / v);
@@ -123,7 +124,7 @@ impl AbsorbedPowerParameters {
                 from_s,
                 acc_m_s2: Vec::new(),
             };
-            let w = match prepared.run(&profiles.enveloped, &params, &mut acc) {
+            let w = match vehicle.run(&profiles.enveloped, &params, &mut acc) {
                 Ok(_) => trackride_comfort::absorbed_power::absorbed_power_w(
                     &acc.acc_m_s2,
                     self.output_rate_hz,
@@ -140,13 +141,13 @@ impl AbsorbedPowerParameters {
     /// The lowest speed where the mean absorbed power reaches `threshold_w`.
     pub fn limit(
         &self,
-        prepared: &Prepared,
+        vehicle: &VehicleModel,
         course: &Course,
         search: &LimitSearch,
     ) -> Result<Limit, MobilityError> {
         self.check()?;
         Ok(search.find(self.threshold_w, |v| {
-            self.absorbed_power(prepared, course, v).map(|p| p.mean_w)
+            self.absorbed_power(vehicle, course, v).map(|p| p.mean_w)
         })?)
     }
 }

@@ -8,10 +8,11 @@ use crate::error::{MobilityError, positive};
 use crate::lowpass::{FilterPhase, SHOCK_CORNER_HZ};
 use crate::search::{Limit, LimitSearch};
 use crate::shock::{ShockMetrics, ShockRecorder};
+use trackride_core::IntegratorChoice;
+use trackride_core::RunParameters;
 use trackride_core::integrate::AdaptiveParameters;
-use trackride_core::scenario::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
-use trackride_core::{Prepared, RunParameters};
+use trackride_scenario::VehicleModel;
 use trackride_terrain::spec::{DEFAULT_PITCH_M, DEFAULT_RADIUS_M};
 use trackride_terrain::{
     Envelope, Obstacle, ObstacleShape, ObstacleTracks, Roughness, Terrain, Tracks,
@@ -119,32 +120,33 @@ impl ObstacleCrossing {
     /// exhausted in a bump-stop impact, or the integration broke down).
     pub fn cross(
         &self,
-        prepared: &Prepared,
+        vehicle: &VehicleModel,
         speed_kmh: f64,
     ) -> Result<Option<ShockMetrics>, MobilityError> {
         self.check()?;
         let v = positive("speed_kmh", speed_kmh)? * M_S_PER_KMH;
         // Past the obstacle plus the disc's reach, for the trailing wheel.
-        let clear_m = self.approach_m + self.shape.length_m() + prepared.path.wheelbase_m() + 1.0;
+        let clear_m =
+            self.approach_m + self.shape.length_m() + vehicle.prepared.path.wheelbase_m() + 1.0;
         let duration_s = clear_m / v + self.settle_s;
         let profiles = self
             .terrain()
-            .build(prepared.terrain_length_m(v, duration_s), None)?;
+            .build(vehicle.prepared.terrain_length_m(v, duration_s), None)?;
         let params = RunParameters {
             speed_m_s: v,
             duration_s,
             output_rate_hz: self.output_rate_hz,
             integrator: self.integrator,
         };
-        let mut rec = ShockRecorder::default();
-        match prepared.run(&profiles.enveloped, &params, &mut rec) {
+        let mut rec = ShockRecorder::new(vehicle.prepared.vehicle.layout);
+        match vehicle.run(&profiles.enveloped, &params, &mut rec) {
             Ok(_) => {
                 let m = rec
                     .finish(
                         self.corner_hz,
                         self.phase,
                         self.output_rate_hz,
-                        prepared.vehicle.gravity_m_s2,
+                        vehicle.prepared.vehicle.gravity_m_s2,
                     )
                     .map_err(|e| MobilityError::InvalidParameter {
                         field: "corner_hz",
@@ -157,10 +159,14 @@ impl ObstacleCrossing {
     }
 
     /// The lowest speed where the low-passed peak reaches `threshold_g`.
-    pub fn limit(&self, prepared: &Prepared, search: &LimitSearch) -> Result<Limit, MobilityError> {
+    pub fn limit(
+        &self,
+        vehicle: &VehicleModel,
+        search: &LimitSearch,
+    ) -> Result<Limit, MobilityError> {
         self.check()?;
         Ok(search.find(self.threshold_g, |v| {
-            self.cross(prepared, v)
+            self.cross(vehicle, v)
                 .map(|m| m.map_or(f64::INFINITY, |m| m.peak_filtered_driver_acc_g))
         })?)
     }

@@ -4,7 +4,7 @@
 
 use crate::lowpass::{Butterworth4, FilterError, FilterPhase};
 use serde::Serialize;
-use trackride_core::vehicle::{STATIONS, StationId};
+use trackride_core::vehicle::Layout;
 use trackride_core::{Observer, Sample};
 
 /// Per-station extremes of a crossing.
@@ -32,14 +32,30 @@ pub struct ShockMetrics {
 }
 
 /// Observer that keeps what [`ShockMetrics`] needs (the driver channel for the filter).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct ShockRecorder {
+    layout: Layout,
     driver_acc_m_s2: Vec<f64>,
     peak_pitch: f64,
     peak_roll: f64,
-    peak_load: [f64; STATIONS],
-    bump: [bool; STATIONS],
-    lift: [bool; STATIONS],
+    peak_load: Vec<f64>,
+    bump: Vec<bool>,
+    lift: Vec<bool>,
+}
+
+impl ShockRecorder {
+    pub fn new(layout: Layout) -> Self {
+        let n = layout.count();
+        ShockRecorder {
+            layout,
+            driver_acc_m_s2: Vec::new(),
+            peak_pitch: 0.0,
+            peak_roll: 0.0,
+            peak_load: vec![0.0; n],
+            bump: vec![false; n],
+            lift: vec![false; n],
+        }
+    }
 }
 
 impl Observer for ShockRecorder {
@@ -76,9 +92,9 @@ impl ShockRecorder {
             peak_pad_load_n: self.peak_load.iter().copied().fold(0.0, f64::max),
             bump_stop_contact: self.bump.iter().any(|&b| b),
             lift_off: self.lift.iter().any(|&b| b),
-            stations: (0..STATIONS)
+            stations: (0..self.layout.count())
                 .map(|k| StationShock {
-                    station: StationId::from_index(k).to_string(),
+                    station: self.layout.id(k).to_string(),
                     peak_pad_load_n: self.peak_load[k],
                     bump_stop_contact: self.bump[k],
                     lifted_off: self.lift[k],

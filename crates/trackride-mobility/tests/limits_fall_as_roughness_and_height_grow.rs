@@ -7,14 +7,19 @@ use trackride_core::vehicle::VehicleSpec;
 use trackride_mobility::{
     AbsorbedPowerParameters, Course, LimitSearch, M_PER_IN, ObstacleCrossing, RmsCourse,
 };
+use trackride_scenario::{ModelKind, VehicleModel};
 use trackride_terrain::ObstacleShape;
 
-fn vehicle(toml_text: &str) -> Prepared {
+fn vehicle(toml_text: &str) -> VehicleModel {
     let spec: VehicleSpec = toml::from_str(toml_text).unwrap();
-    Prepared::new(spec.validate().unwrap()).unwrap()
+    paper(Prepared::new(spec.validate().unwrap()).unwrap())
 }
 
-fn cases() -> [(&'static str, Prepared); 2] {
+fn paper(p: Prepared) -> VehicleModel {
+    VehicleModel::new(p, ModelKind::Paper).unwrap()
+}
+
+fn cases() -> [(&'static str, VehicleModel); 2] {
     [
         (
             "85/75 bar",

@@ -2,15 +2,20 @@
 //! as a measured course, must give the same absorbed power (up to the rounding of resampling
 //! it on its own grid), and its detrended RMS must be the one it was generated for.
 
-use trackride_core::scenario::IntegratorChoice;
+use trackride_core::IntegratorChoice;
 use trackride_core::{Prepared, vehicle::VehicleSpec};
 use trackride_mobility::{
     AbsorbedPowerParameters, Course, M_PER_IN, MeasuredCourse, MobilityError, RmsCourse,
 };
+use trackride_scenario::{ModelKind, VehicleModel};
 
 #[test]
 fn a_recorded_random_course_gives_the_same_absorbed_power() {
-    let tank = Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap();
+    let tank = VehicleModel::new(
+        Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap(),
+        ModelKind::Paper,
+    )
+    .unwrap();
     // No fade-in on either, so both runs start their statistics at the same time.
     let rms = RmsCourse {
         ramp_m: 0.0,

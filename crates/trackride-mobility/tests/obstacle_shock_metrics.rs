@@ -6,10 +6,15 @@
 use trackride_core::{Prepared, vehicle::VehicleSpec};
 use trackride_mobility::shock::StationShock;
 use trackride_mobility::{M_PER_IN, ObstacleCrossing, ShockMetrics};
+use trackride_scenario::{ModelKind, VehicleModel};
 use trackride_terrain::{ObstacleShape, ObstacleTracks};
 
-fn tank() -> Prepared {
-    Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap()
+fn tank() -> VehicleModel {
+    VehicleModel::new(
+        Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap(),
+        ModelKind::Paper,
+    )
+    .unwrap()
 }
 
 #[test]
@@ -46,13 +51,17 @@ fn a_zero_height_half_round_gives_no_shock() {
 }
 
 /// The paper's tank with its CG moved onto the centre line (the paper puts it 12 mm off).
-fn symmetric_tank() -> Prepared {
+fn symmetric_tank() -> VehicleModel {
     let mut spec = VehicleSpec::default();
     spec.hull.cg_from_left_m = 0.5 * spec.hull.track_width_m;
-    Prepared::new(spec.validate().unwrap()).unwrap()
+    paper(Prepared::new(spec.validate().unwrap()).unwrap())
 }
 
-fn roll_peaks(tank: &Prepared, shape: ObstacleShape) -> [ShockMetrics; 3] {
+fn paper(p: Prepared) -> VehicleModel {
+    VehicleModel::new(p, ModelKind::Paper).unwrap()
+}
+
+fn roll_peaks(tank: &VehicleModel, shape: ObstacleShape) -> [ShockMetrics; 3] {
     [
         ObstacleTracks::Both,
         ObstacleTracks::Left,

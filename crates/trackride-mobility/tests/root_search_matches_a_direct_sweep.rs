@@ -7,10 +7,12 @@ use trackride_mobility::{
     AbsorbedPowerParameters, Course, LimitSearch, LimitStatus, M_PER_IN, ObstacleCrossing,
     RmsCourse,
 };
+use trackride_scenario::{ModelKind, VehicleModel};
 use trackride_terrain::ObstacleShape;
 
-fn tank() -> Prepared {
-    Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap()
+fn tank() -> VehicleModel {
+    let p = Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap();
+    VehicleModel::new(p, ModelKind::Paper).unwrap()
 }
 
 /// First crossing of `threshold` by `metric` over `speeds`, interpolated linearly.

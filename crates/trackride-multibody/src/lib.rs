@@ -19,10 +19,12 @@ pub use statics::MultibodyStatics;
 
 use kinematics::{ArmGeometry, Attitude, V3};
 use nalgebra::Matrix3;
-use trackride_core::eom::{Excitation, GasExhausted, StationState};
-use trackride_core::suspension::{Damper, DamperLaw, RideLaw, RideSpring, Spring, SpringLaw, Stops};
-use trackride_core::vehicle::{Layout, Vehicle};
 use trackride_core::Formulation;
+use trackride_core::eom::{Excitation, GasExhausted, StationState};
+use trackride_core::suspension::{
+    Damper, DamperLaw, RideLaw, RideSpring, Spring, SpringLaw, Stops,
+};
+use trackride_core::vehicle::{Layout, Vehicle};
 
 /// Which force elements act; the energy test switches the dissipative and one-sided ones off.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,13 +113,13 @@ pub struct MultibodyModel {
 impl MultibodyModel {
     /// Build the model and solve its static equilibrium.
     pub fn new(v: &Vehicle, options: MultibodyOptions) -> Result<MultibodyModel, MultibodyError> {
-        if let Some(iz) = options.yaw_inertia_kg_m2 {
-            if !(iz.is_finite() && iz > 0.0) {
-                return Err(MultibodyError::Parameter {
-                    field: "yaw_inertia_kg_m2",
-                    reason: format!("must be a positive finite number, got {iz}"),
-                });
-            }
+        if let Some(iz) = options.yaw_inertia_kg_m2
+            && !(iz.is_finite() && iz > 0.0)
+        {
+            return Err(MultibodyError::Parameter {
+                field: "yaw_inertia_kg_m2",
+                reason: format!("must be a positive finite number, got {iz}"),
+            });
         }
         let h = &v.hull;
         let stations = v

@@ -7,11 +7,13 @@
 mod error;
 pub mod model;
 pub mod run;
+pub mod series;
 pub mod spec;
 
 pub use error::RunError;
-pub use model::Equations;
-pub use run::{RunOutput, ScenarioRun};
+pub use model::{Equations, VehicleModel};
+pub use run::{Integrated, RunOutput, ScenarioRun};
+pub use series::SeriesLayout;
 pub use spec::{
     IntegratorSpec, MethodSpec, ModelKind, OutputSpec, Scenario, ScenarioSpec, relative_tolerance,
 };

@@ -3,8 +3,9 @@
 //! this factory builds.
 
 use crate::ModelKind;
-use trackride_core::{Formulation, Prepared};
+use trackride_core::{Formulation, Observer, Prepared, RunParameters, RunStats, SimulationError};
 use trackride_multibody::{MultibodyError, MultibodyModel, MultibodyOptions};
+use trackride_terrain::Profile;
 
 /// The equations of one run.
 #[derive(Clone, Debug)]
@@ -34,5 +35,44 @@ impl Equations {
             Equations::Paper => &prepared.model,
             Equations::Multibody(m) => m.as_ref(),
         }
+    }
+}
+
+/// A vehicle in static equilibrium with the equations chosen to run it: what every run
+/// (a scenario, a sweep case, a ride-limit search) drives.
+#[derive(Clone, Debug)]
+pub struct VehicleModel {
+    pub prepared: Prepared,
+    pub equations: Equations,
+}
+
+impl VehicleModel {
+    pub fn new(prepared: Prepared, kind: ModelKind) -> Result<VehicleModel, MultibodyError> {
+        let equations = Equations::build(kind, &prepared)?;
+        Ok(VehicleModel {
+            prepared,
+            equations,
+        })
+    }
+
+    /// The formulation to run.
+    pub fn formulation(&self) -> &dyn Formulation {
+        self.equations.formulation(&self.prepared)
+    }
+
+    /// Run from rest over an enveloped profile, each wheel on its track and delay.
+    pub fn run(
+        &self,
+        profile: &Profile,
+        params: &RunParameters,
+        observer: &mut dyn Observer,
+    ) -> Result<RunStats, SimulationError> {
+        trackride_core::simulate::run_formulation(
+            self.formulation(),
+            &self.prepared.path,
+            profile,
+            params,
+            observer,
+        )
     }
 }

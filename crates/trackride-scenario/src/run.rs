@@ -2,7 +2,7 @@
 //! vehicle (statics), the equations the scenario names, the terrain, the run with the caller's
 //! observers, the Table-2 summary, and the ride comfort of the driver's acceleration.
 
-use crate::model::Equations;
+use crate::model::VehicleModel;
 use crate::{RunError, Scenario};
 use trackride_comfort::report::{ComfortReport, vertical_comfort};
 use trackride_core::vehicle::Vehicle;
@@ -15,13 +15,41 @@ use trackride_terrain::{Profile, TerrainProfiles};
 #[derive(Clone, Debug)]
 pub struct ScenarioRun {
     pub scenario: Scenario,
-    pub prepared: Prepared,
-    pub equations: Equations,
+    /// The vehicle in equilibrium and the equations the scenario names.
+    pub vehicle: VehicleModel,
     /// The road before and after enveloping.
     pub profiles: TerrainProfiles,
     pub params: RunParameters,
     /// Statistics start once every wheel is past the fade-in ramp, s.
     pub statistics_from_s: f64,
+}
+
+/// A finished integration, before the ride-comfort analysis of its driver record.
+#[derive(Clone, Debug)]
+pub struct Integrated {
+    pub summary: Summary,
+    /// The driver's vertical acceleration over the statistics window, m/s² (empty when the
+    /// run kept statistics only).
+    pub driver_acc_m_s2: Vec<f64>,
+    pub stats: RunStats,
+    pub output_rate_hz: f64,
+}
+
+impl Integrated {
+    /// The ride comfort of the driver's record (ISO 2631-1, VDV, FDP, absorbed power).
+    pub fn assess(self) -> RunOutput {
+        let comfort = if self.driver_acc_m_s2.is_empty() {
+            Err("statistics only: no driver record kept".to_string())
+        } else {
+            vertical_comfort(&self.driver_acc_m_s2, self.output_rate_hz).map_err(|e| e.to_string())
+        };
+        RunOutput {
+            summary: self.summary,
+            comfort,
+            driver_acc_m_s2: self.driver_acc_m_s2,
+            stats: self.stats,
+        }
+    }
 }
 
 /// What a finished run gives.
@@ -62,7 +90,8 @@ impl ScenarioRun {
                 statistics_from_s,
             });
         }
-        let equations = Equations::build(scenario.model, &prepared)?;
+        let vehicle = VehicleModel::new(prepared, scenario.model)?;
+        let prepared = &vehicle.prepared;
         let length = prepared.terrain_length_m(scenario.speed_m_s, scenario.duration_s);
         let profiles = scenario.terrain.build(length, measured)?;
         let params = RunParameters {
@@ -73,8 +102,7 @@ impl ScenarioRun {
         };
         Ok(ScenarioRun {
             scenario,
-            prepared,
-            equations,
+            vehicle,
             profiles,
             params,
             statistics_from_s,
@@ -83,38 +111,47 @@ impl ScenarioRun {
 
     /// The formulation this run integrates.
     pub fn formulation(&self) -> &dyn Formulation {
-        self.equations.formulation(&self.prepared)
+        self.vehicle.formulation()
+    }
+
+    pub fn prepared(&self) -> &Prepared {
+        &self.vehicle.prepared
     }
 
     /// A summary builder for this run's statistics window (keeping the driver's record).
     pub fn summary_builder(&self) -> SummaryBuilder {
-        SummaryBuilder::new(
-            self.statistics_from_s,
-            self.prepared.vehicle.gravity_m_s2,
-            self.prepared.vehicle.layout,
-        )
+        let v = &self.prepared().vehicle;
+        SummaryBuilder::new(self.statistics_from_s, v.gravity_m_s2, v.layout)
     }
 
-    /// Length of the driver's record the comfort analysis will get (for planning it ahead).
-    pub fn comfort_samples(&self) -> usize {
-        self.summary_builder()
-            .kept_samples(self.params.duration_s, self.params.output_rate_hz)
+    /// Length of the driver's record the comfort analysis of `scenario` on `prepared` will
+    /// get (to plan the analysis ahead, before the terrain is built).
+    pub fn comfort_samples(scenario: &Scenario, prepared: &Prepared) -> usize {
+        let from = prepared.statistics_start_s(scenario.terrain.ramp_m, scenario.speed_m_s);
+        SummaryBuilder::new(from, prepared.vehicle.gravity_m_s2, prepared.vehicle.layout)
+            .kept_samples(scenario.duration_s, scenario.output_rate_hz)
     }
 
-    /// Run from rest over the enveloped road; `observer` sees every sample.
+    /// Run from rest over the enveloped road (`observer` sees every sample) and assess the
+    /// driver's ride comfort.
     pub fn run(&self, observer: &mut dyn Observer) -> Result<RunOutput, RunError> {
+        Ok(self.integrate(observer)?.assess())
+    }
+
+    /// The integration of `run`, without the comfort analysis.
+    pub fn integrate(&self, observer: &mut dyn Observer) -> Result<Integrated, RunError> {
         let mut builder = self.summary_builder();
         self.run_with(&mut builder, observer)
     }
 
-    /// As `run`, keeping only the statistics (constant memory however long the run; no
-    /// comfort report).
-    pub fn run_statistics(&self, observer: &mut dyn Observer) -> Result<RunOutput, RunError> {
-        let mut builder = SummaryBuilder::statistics_only(
-            self.statistics_from_s,
-            self.prepared.vehicle.gravity_m_s2,
-            self.prepared.vehicle.layout,
-        );
+    /// As `integrate`, keeping only the statistics (constant memory however long the run).
+    pub fn integrate_statistics(
+        &self,
+        observer: &mut dyn Observer,
+    ) -> Result<Integrated, RunError> {
+        let v = &self.prepared().vehicle;
+        let mut builder =
+            SummaryBuilder::statistics_only(self.statistics_from_s, v.gravity_m_s2, v.layout);
         self.run_with(&mut builder, observer)
     }
 
@@ -122,26 +159,17 @@ impl ScenarioRun {
         &self,
         builder: &mut SummaryBuilder,
         observer: &mut dyn Observer,
-    ) -> Result<RunOutput, RunError> {
-        let stats = trackride_core::simulate::run_formulation(
-            self.formulation(),
-            &self.prepared.path,
+    ) -> Result<Integrated, RunError> {
+        let stats = self.vehicle.run(
             &self.profiles.enveloped,
             &self.params,
             &mut (&mut *builder, observer),
         )?;
-        let summary = builder.finish();
-        let driver_acc_m_s2 = builder.take_driver_acc();
-        let comfort = if driver_acc_m_s2.is_empty() {
-            Err("statistics only: no driver record kept".to_string())
-        } else {
-            vertical_comfort(&driver_acc_m_s2, self.params.output_rate_hz).map_err(|e| e.to_string())
-        };
-        Ok(RunOutput {
-            summary,
-            comfort,
-            driver_acc_m_s2,
+        Ok(Integrated {
+            summary: builder.finish(),
+            driver_acc_m_s2: builder.take_driver_acc(),
             stats,
+            output_rate_hz: self.params.output_rate_hz,
         })
     }
 }

@@ -7,7 +7,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use trackride_core::vehicle::{Vehicle, VehicleSpec};
-use trackride_core::{Scenario, ScenarioSpec};
+use trackride_scenario::{Scenario, ScenarioSpec};
 use trackride_terrain::{Profile, Roughness};
 
 /// Reads a text file; the CLI passes one that falls back to built-in copies of the examples.

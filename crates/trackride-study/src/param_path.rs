@@ -5,8 +5,8 @@
 use serde::de::DeserializeOwned;
 use std::fmt;
 use std::sync::OnceLock;
-use trackride_core::ScenarioSpec;
 use trackride_core::vehicle::VehicleSpec;
+use trackride_scenario::ScenarioSpec;
 
 /// Top-level keys of a scenario file (`ScenarioSpec`), read from the spec itself so that keys
 /// added to it later are accepted here too.

@@ -1,10 +1,12 @@
-//! One run of a materialised case over one terrain seed: statics, terrain, integration with
-//! the scenario's equations (the paper's or the multibody reference), summary and the
-//! driver's comfort report.
+//! One run of a materialised case over one terrain seed, through the scenario crate's run
+//! path (statics, the scenario's equations, terrain, summary and the driver's comfort report).
 
 use crate::inputs::Materialised;
-use trackride_comfort::report::{ComfortReport, vertical_comfort};
-use trackride_core::{Observer, Prepared, RunParameters, Sample, Summary, SummaryBuilder};
+use trackride_comfort::report::ComfortReport;
+use trackride_core::{Observer, Summary};
+use trackride_scenario::ScenarioRun;
+
+pub use trackride_core::Ignore;
 
 /// What a run gives.
 #[derive(Clone, Debug)]
@@ -14,61 +16,24 @@ pub struct RunOutput {
     pub comfort: Option<ComfortReport>,
     pub comfort_note: Option<String>,
     pub driver_acc_m_s2: Vec<f64>,
-    pub prepared: Prepared,
-}
-
-/// An observer that ignores samples.
-pub struct Ignore;
-
-impl Observer for Ignore {
-    fn observe(&mut self, _: &Sample<'_>) {}
 }
 
 /// Run `m` over the terrain of `seed` (it replaces the scenario's seed). Errors are messages:
 /// a failed run is a result of the study, not a reason to stop it.
 pub fn run(m: &Materialised, seed: u64, observer: &mut dyn Observer) -> Result<RunOutput, String> {
-    let sc = &m.scenario;
-    let prepared = Prepared::new(m.vehicle.clone()).map_err(|e| e.to_string())?;
-    let mut terrain = sc.terrain.clone();
-    terrain.seed = seed;
-    let length = prepared.terrain_length_m(sc.speed_m_s, sc.duration_s);
-    let profiles = terrain
-        .build(length, m.measured.as_deref())
-        .map_err(|e| format!("terrain: {e}"))?;
-    let params = RunParameters {
-        speed_m_s: sc.speed_m_s,
-        duration_s: sc.duration_s,
-        output_rate_hz: sc.output_rate_hz,
-        integrator: sc.integrator,
-    };
-    let from_s = prepared.statistics_start_s(terrain.ramp_m, sc.speed_m_s);
-    if from_s >= sc.duration_s {
-        return Err(format!(
-            "the run ends ({:.2} s) before every wheel is past the fade-in ramp ({from_s:.2} s): increase duration_s",
-            sc.duration_s
-        ));
-    }
-    let mut builder = SummaryBuilder::new(from_s, prepared.vehicle.gravity_m_s2);
-    let mut observers = (&mut builder, observer);
-    trackride_validate::run::run_model(
-        sc.model,
-        &prepared,
-        &profiles.enveloped,
-        &params,
-        &mut observers,
-    )
-    .map_err(|e| e.to_string())?;
-    let summary = builder.finish();
-    let driver_acc_m_s2 = builder.into_driver_acc();
-    let (comfort, comfort_note) = match vertical_comfort(&driver_acc_m_s2, sc.output_rate_hz) {
+    let mut scenario = m.scenario.clone();
+    scenario.terrain.seed = seed;
+    let run = ScenarioRun::new(scenario, m.vehicle.clone(), m.measured.as_deref())
+        .map_err(|e| e.to_string())?;
+    let out = run.run(observer).map_err(|e| e.to_string())?;
+    let (comfort, comfort_note) = match out.comfort {
         Ok(r) => (Some(r), None),
-        Err(e) => (None, Some(e.to_string())),
+        Err(e) => (None, Some(e)),
     };
     Ok(RunOutput {
-        summary,
+        summary: out.summary,
         comfort,
         comfort_note,
-        driver_acc_m_s2,
-        prepared,
+        driver_acc_m_s2: out.driver_acc_m_s2,
     })
 }

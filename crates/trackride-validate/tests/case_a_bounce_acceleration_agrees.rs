@@ -6,8 +6,8 @@
 //! (paper-like RMS values) and the class-G level (the level that matches the paper's 0.064 m²
 //! over the ISO band), three seeds each, and on the shipped calibrated case A.
 
-use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::IntegratorChoice;
+use trackride_core::integrate::AdaptiveParameters;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Prepared, RunParameters};
 use trackride_terrain::TerrainSpec;

@@ -10,8 +10,8 @@
 
 use trackride_core::Prepared;
 use trackride_core::vehicle::{PerStation, Vehicle, VehicleSpec};
-use trackride_validate::compare::linear_comparison;
 use trackride_multibody::{MultibodyModel, MultibodyOptions};
+use trackride_validate::compare::linear_comparison;
 
 fn check_pairs(v: &Vehicle, skip_roll: bool) -> Vec<(String, f64, f64)> {
     let c = linear_comparison(v).unwrap();

@@ -3,12 +3,12 @@
 //! must have its spectrum peak within 2 % of the linear frequency (damper removed, so the
 //! peak is sharp and the comparison is with the undamped frequency).
 
+use trackride_core::Formulation;
 use trackride_core::Prepared;
 use trackride_core::vehicle::{PerStation, VehicleSpec};
-use trackride_validate::free_decay::{FreeDecay, free_decay_peak_hz};
-use trackride_core::Formulation;
 use trackride_linear::{LinearisationParameters, ModalInertia, linearise, modal_analysis};
 use trackride_multibody::{MultibodyModel, MultibodyOptions};
+use trackride_validate::free_decay::{FreeDecay, free_decay_peak_hz};
 
 fn check(f: &dyn Formulation, w: &ModalInertia) {
     let m = modal_analysis(

@@ -12,9 +12,10 @@ use serde_json::json;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
+use trackride_core::IntegratorChoice;
 use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
-use trackride_core::scenario::{IntegratorChoice, IntegratorSpec};
 use trackride_core::{Prepared, RunParameters, RunStats, Summary, SummaryBuilder, simulate};
+use trackride_scenario::{IntegratorSpec, SeriesLayout};
 use trackride_terrain::{Profile, TerrainProfiles};
 
 #[derive(clap::Args)]
@@ -181,7 +182,7 @@ impl Case {
         naive: bool,
     ) -> Result<(SummaryBuilder, RunStats)> {
         let g = self.prepared.vehicle.gravity_m_s2;
-        let mut b = SummaryBuilder::new(self.stats_from_s, g);
+        let mut b = SummaryBuilder::new(self.stats_from_s, g, self.prepared.vehicle.layout);
         let p = &self.prepared;
         let stats = if naive {
             simulate::run_naive(&p.model, &p.path, road, params, &mut b)
@@ -232,7 +233,7 @@ fn time_variant(case: &Case, repeats: usize, naive: bool, with_csv: bool) -> Res
         let _ = trackride_comfort::report::vertical_comfort(&acc, case.params.output_rate_hz);
         post.push(t0.elapsed().as_secs_f64());
         if with_csv {
-            let mut w = TimeseriesCsv::create(&tmp)?;
+            let mut w = TimeseriesCsv::create(&tmp, SeriesLayout::new(&case.prepared.vehicle))?;
             let t0 = Instant::now();
             case.prepared
                 .run(&profiles.enveloped, &case.params, &mut w)
@@ -286,8 +287,9 @@ fn memory(case: &Case, a: &Args) -> Result<()> {
     let before = peak_rss_kib();
     let (road, terrain_kib) = phase_peak(|| case.terrain(case.seed()))?;
     let (_, run_kib) = phase_peak(|| {
-        let mut csv = TimeseriesCsv::create(&tmp)?;
-        let mut b = SummaryBuilder::statistics_only(case.stats_from_s, g);
+        let mut csv = TimeseriesCsv::create(&tmp, SeriesLayout::new(&case.prepared.vehicle))?;
+        let layout = case.prepared.vehicle.layout;
+        let mut b = SummaryBuilder::statistics_only(case.stats_from_s, g, layout);
         case.prepared
             .run(&road.enveloped, &case.params, &mut (&mut b, &mut csv))
             .map_err(|e| anyhow!("simulation failed {e}"))?;
@@ -382,7 +384,7 @@ fn load(a: &Args) -> Result<Case> {
         let method = a.method.map_or(method, AdaptiveMethod::from);
         let parameters = match a.tolerance {
             Some(tol) => {
-                let tol = trackride_core::scenario::relative_tolerance("--tolerance", tol)
+                let tol = trackride_scenario::relative_tolerance("--tolerance", tol)
                     .map_err(|e| anyhow!("{}: {}", e.key, e.reason))?;
                 AdaptiveParameters {
                     rtol: tol,
@@ -683,8 +685,11 @@ fn sweep(case: &Case, a: &Args, n: usize) -> Result<()> {
     };
     let one = |seed: u64| -> Result<f64> {
         let road = case.terrain(seed)?;
-        let mut b =
-            SummaryBuilder::statistics_only(case.stats_from_s, case.prepared.vehicle.gravity_m_s2);
+        let mut b = SummaryBuilder::statistics_only(
+            case.stats_from_s,
+            case.prepared.vehicle.gravity_m_s2,
+            case.prepared.vehicle.layout,
+        );
         case.prepared
             .run(&road.enveloped, &case.params, &mut b)
             .map_err(|e| anyhow!("seed {seed}: simulation failed {e}"))?;

@@ -7,11 +7,11 @@ use anyhow::{Result, anyhow};
 use serde_json::json;
 use std::path::PathBuf;
 use trackride_core::units::M_S_PER_KMH;
-use trackride_plot::{Series, xy_chart};
-use trackride_validate::response::{
+use trackride_linear::response::{
     FrequencyResponse, TerrainInput, driver_response, log_frequencies,
 };
-use trackride_validate::{LinearisationParameters, ModalInertia, Mode, linearise, modal_analysis};
+use trackride_linear::{LinearisationParameters, ModalInertia, Mode, linearise, modal_analysis};
+use trackride_plot::{Series, xy_chart};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -26,6 +26,9 @@ pub struct Args {
     /// Speed for the all-wheel terrain input (wheel delays), km/h.
     #[arg(long, value_name = "V", default_value_t = 35.0)]
     speed_kmh: f64,
+    /// Equations to linearise: the paper's or the multibody reference.
+    #[arg(long, value_enum, default_value = "paper")]
+    model: crate::commands::simulate::ModelArg,
 }
 
 fn print_modes(title: &str, modes: &[Mode]) {
@@ -67,8 +70,10 @@ pub fn run(a: Args) -> Result<()> {
     let (_, vehicle) = loading::vehicle(&a.vehicle)?;
     let prepared = loading::prepare(&a.vehicle, vehicle.clone())?;
     let lp = LinearisationParameters::default();
-    let lin =
-        linearise(&prepared.model, &lp).map_err(|e| anyhow!("{}: {e}", a.vehicle.display()))?;
+    let equations = trackride_scenario::Equations::build(a.model.kind(), &prepared)
+        .map_err(|e| anyhow!("{}: {e}", a.vehicle.display()))?;
+    let lin = linearise(equations.formulation(&prepared), &lp)
+        .map_err(|e| anyhow!("{}: {e}", a.vehicle.display()))?;
     let w = ModalInertia::of_vehicle(&vehicle, &prepared.model.static_arm_angles());
     let modes = modal_analysis(&lin, &w).map_err(|e| anyhow!("{}: {e}", a.vehicle.display()))?;
     let speed = a.speed_kmh * M_S_PER_KMH;
@@ -81,6 +86,7 @@ pub fn run(a: Args) -> Result<()> {
     let single = driver_response(&lin, &TerrainInput::Station(0), &freqs)?;
     let report = json!({
         "vehicle": a.vehicle.display().to_string(),
+        "model": a.model.kind(),
         "jacobian_step": lin.step,
         "jacobian_step_convergence": lin.step_convergence,
         "modes": modes.damped,
@@ -123,8 +129,9 @@ pub fn run(a: Args) -> Result<()> {
         return Ok(());
     }
     println!(
-        "Linear modes of {} about static equilibrium",
-        a.vehicle.display()
+        "Linear modes of {} about static equilibrium ({} equations)",
+        a.vehicle.display(),
+        equations.formulation(&prepared).name()
     );
     println!(
         "(Jacobian by central differences, step {:.0e}; change against step {:.0e}: {:.1e} relative)",
@@ -133,7 +140,10 @@ pub fn run(a: Args) -> Result<()> {
         lin.step_convergence
     );
     print_modes(
-        "Damped modes (eigenvalues of the 34-state matrix; frequency |λ|/2π):",
+        &format!(
+            "Damped modes (eigenvalues of the {}-state matrix; frequency |λ|/2π):",
+            lin.state_matrix.nrows()
+        ),
         &modes.damped,
     );
     print_modes("Undamped modes (M⁻¹K):", &modes.undamped);

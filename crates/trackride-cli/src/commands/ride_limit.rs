@@ -9,13 +9,13 @@ use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use trackride_core::Prepared;
 use trackride_mobility::detrend::DEFAULT_BASE_LENGTH_M;
 use trackride_mobility::{
     AbsorbedPowerParameters, Course, FilterPhase, Limit, LimitSearch, LimitStatus, M_PER_IN,
     MeasuredCourse, MobilityError, ObstacleCrossing, RmsCourse, ShockMetrics,
 };
 use trackride_plot::{Series, xy_chart};
+use trackride_scenario::VehicleModel;
 use trackride_terrain::ObstacleShape;
 
 /// The vehicles run when none is given: the paper's two charging-pressure cases.
@@ -72,6 +72,9 @@ pub struct Args {
     /// Worker threads [default: the available cores].
     #[arg(long, value_name = "N")]
     jobs: Option<usize>,
+    /// Equations: the paper's or the multibody reference.
+    #[arg(long, value_enum, default_value = "paper")]
+    model: crate::commands::simulate::ModelArg,
 }
 
 #[derive(Clone, Debug)]
@@ -117,7 +120,7 @@ fn parse_course(text: &str) -> Result<CourseArg, String> {
 struct Entry {
     label: String,
     path: PathBuf,
-    prepared: Prepared,
+    vehicle: VehicleModel,
 }
 
 /// One course as run and labelled.
@@ -281,7 +284,8 @@ pub fn run(a: Args) -> Result<()> {
             Ok(Entry {
                 label,
                 path: p.clone(),
-                prepared: loading::prepare(p, v)?,
+                vehicle: VehicleModel::new(loading::prepare(p, v)?, a.model.kind())
+                    .map_err(|e| anyhow!("{}: {e}", p.display()))?,
             })
         })
         .collect::<Result<_>>()?;
@@ -295,7 +299,7 @@ pub fn run(a: Args) -> Result<()> {
             let (ap, search) = (&ap, &search);
             jobs.push(Box::new(move || {
                 let limit = ap
-                    .limit(&v.prepared, &c.course, search)
+                    .limit(&v.vehicle, &c.course, search)
                     .with_context(|| format!("{}: 6 W search on {}", v.path.display(), c.label))?;
                 eprintln!("  {}: {}: 6 W {}", v.label, c.label, describe(&limit));
                 Ok(Outcome { limit, shock: None })
@@ -315,13 +319,13 @@ pub fn run(a: Args) -> Result<()> {
                         h / M_PER_IN
                     )
                 };
-                let limit = crossing.limit(&v.prepared, search).with_context(what)?;
+                let limit = crossing.limit(&v.vehicle, search).with_context(what)?;
                 let at = match limit.status {
                     LimitStatus::Reached => limit.speed_kmh.unwrap_or(search.v_max_kmh),
                     LimitStatus::NotReached => search.v_max_kmh,
                     LimitStatus::ExceededAtMinimum => search.v_min_kmh,
                 };
-                let shock = crossing.cross(&v.prepared, at).with_context(what)?;
+                let shock = crossing.cross(&v.vehicle, at).with_context(what)?;
                 eprintln!(
                     "  {}: {:.2} in half-round: 2.5 g {}",
                     v.label,

@@ -9,10 +9,9 @@ use anyhow::{Context, Result, anyhow};
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
-use trackride_core::scenario::IntegratorChoice;
-use trackride_core::scenario::ModelKind;
+use trackride_core::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
-use trackride_core::{RunParameters, SummaryBuilder};
+use trackride_scenario::{ModelKind, ScenarioRun, SeriesLayout};
 use trackride_terrain::Roughness;
 use trackride_terrain::spec::{EnvelopeKind, EnvelopeSpec};
 
@@ -50,11 +49,20 @@ pub struct Args {
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
-enum ModelArg {
+pub enum ModelArg {
     /// The paper's equations (MODEL.md §4).
     Paper,
     /// The independent Lagrangian multibody reference (docs/MULTIBODY.md).
     Multibody,
+}
+
+impl ModelArg {
+    pub fn kind(self) -> ModelKind {
+        match self {
+            ModelArg::Paper => ModelKind::Paper,
+            ModelArg::Multibody => ModelKind::Multibody,
+        }
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -86,10 +94,7 @@ pub fn run(a: Args) -> Result<()> {
         sc.speed_m_s = positive("--speed-kmh", v)? * M_S_PER_KMH;
     }
     if let Some(m) = a.model {
-        sc.model = match m {
-            ModelArg::Paper => ModelKind::Paper,
-            ModelArg::Multibody => ModelKind::Multibody,
-        };
+        sc.model = m.kind();
     }
     if let Some(seed) = a.seed {
         sc.terrain.seed = seed;
@@ -128,58 +133,29 @@ pub fn run(a: Args) -> Result<()> {
         .unwrap_or_else(|| PathBuf::from("out").join(&name));
 
     let prepared = loading::prepare(&l.vehicle_path, l.vehicle.clone())?;
-    let sc = &l.scenario;
-    let stats_from = prepared.statistics_start_s(sc.terrain.ramp_m, sc.speed_m_s);
-    if stats_from >= sc.duration_s {
-        return Err(anyhow!(
-            "{}: the run ends ({:.2} s) before every wheel is past the {} m fade-in ramp ({:.2} s): increase duration_s",
-            scenario_path.display(),
-            sc.duration_s,
-            sc.terrain.ramp_m,
-            stats_from
-        ));
-    }
     // the comfort analysis' FFT plans, made on the idle second core while the terrain is
     // generated (planning costs about as much as the analysis)
-    let mut builder = SummaryBuilder::new(stats_from, prepared.vehicle.gravity_m_s2);
-    let n = builder.kept_samples(sc.duration_s, sc.output_rate_hz);
-    let fs_hz = sc.output_rate_hz;
+    let n = ScenarioRun::comfort_samples(&l.scenario, &prepared);
+    let fs_hz = l.scenario.output_rate_hz;
     let planning = std::thread::Builder::new()
         .name("fft plans".into())
         .spawn(move || trackride_comfort::report::prepare(n, fs_hz));
     let t_terrain = Instant::now();
-    let length = prepared.terrain_length_m(sc.speed_m_s, sc.duration_s);
-    let profiles = sc
-        .terrain
-        .build(length, l.measured.as_ref())
-        .map_err(|e| anyhow!("{}: terrain: {e}", scenario_path.display()))?;
+    let run = ScenarioRun::from_prepared(l.scenario.clone(), prepared, l.measured.as_ref())
+        .map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
     let terrain_s = t_terrain.elapsed().as_secs_f64();
-    let params = RunParameters {
-        speed_m_s: sc.speed_m_s,
-        duration_s: sc.duration_s,
-        output_rate_hz: sc.output_rate_hz,
-        integrator: sc.integrator,
-    };
+    let sc = &run.scenario;
+    let stats_from = run.statistics_from_s;
     let out = OutputDir::create(&out_path)?;
-    let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"))?;
+    let series = SeriesLayout::new(&run.prepared().vehicle);
+    let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"), series)?;
     let mut channels = ChartChannels::default();
     let t_run = Instant::now();
     let result = {
-        let mut observers: (
-            &mut SummaryBuilder,
-            (&mut TimeseriesCsv, Option<&mut ChartChannels>),
-        ) = (&mut builder, (&mut csv, a.plots.then_some(&mut channels)));
-        trackride_validate::run::run_model(
-            sc.model,
-            &prepared,
-            &profiles.enveloped,
-            &params,
-            &mut observers,
-        )
+        let mut observers = (&mut csv, a.plots.then_some(&mut channels));
+        run.integrate(&mut observers)
     };
-    let stats = result.map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
-    let summary = builder.finish();
-    let driver_acc = builder.into_driver_acc();
+    let integrated = result.map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
     let run_s = t_run.elapsed().as_secs_f64();
     let realtime_factor = sc.duration_s / run_s;
     if let Ok(planning) = planning {
@@ -188,7 +164,8 @@ pub fn run(a: Args) -> Result<()> {
     let t_post = Instant::now();
     // while the writer thread finishes timeseries.csv; a record too short for the comfort
     // analysis still gives the Table-2 summary
-    let comfort = trackride_comfort::report::vertical_comfort(&driver_acc, sc.output_rate_hz);
+    let output = integrated.assess();
+    let (summary, comfort, stats) = (output.summary, output.comfort, output.stats);
     let post_s = t_post.elapsed().as_secs_f64();
     csv.commit().context("writing timeseries.csv")?;
 
@@ -221,7 +198,7 @@ pub fn run(a: Args) -> Result<()> {
     );
     match &comfort {
         Ok(c) => obj.insert("comfort".into(), serde_json::to_value(c)?),
-        Err(e) => obj.insert("comfort_error".into(), json!(e.to_string())),
+        Err(e) => obj.insert("comfort_error".into(), json!(e)),
     };
     obj.insert(
         "integrator".into(),

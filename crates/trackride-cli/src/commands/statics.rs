@@ -1,4 +1,5 @@
-//! `trackride static VEHICLE`: the static equilibrium table.
+//! `trackride static VEHICLE`: the static equilibrium table, with the quantities of each
+//! station's unit kind (gas pressure and volume for hydro-gas units, torque for torsion bars).
 
 use crate::loading;
 use anyhow::Result;
@@ -10,15 +11,31 @@ use trackride_core::vehicle::{Side, Vehicle};
 
 #[derive(Serialize)]
 struct StationJson {
+    /// The station's name ("L1").
+    id: String,
     side: Side,
     station: usize,
+    /// "hydro-gas" or "torsion-bar".
+    unit: &'static str,
+    /// "piston" or "rotary".
+    damper: &'static str,
     arm_angle_deg: f64,
     wheel_rise_mm: f64,
     bump_travel_mm: f64,
     wheel_load_n: f64,
-    gas_pressure_bar: f64,
-    gas_volume_l: f64,
+    /// The unit's torque about the pivot, resisting bump.
+    spring_torque_n_m: f64,
+    /// Hydro-gas units only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gas_pressure_bar: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gas_volume_l: Option<f64>,
+    /// Torsion bars only: the bar's torque (the same as spring_torque_n_m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bar_torque_n_m: Option<f64>,
     topped_out: bool,
+    /// The wheel carries no load at rest.
+    hanging: bool,
 }
 
 #[derive(Serialize)]
@@ -45,16 +62,29 @@ fn to_json(v: &Vehicle, st: &StaticSolution) -> StaticJson {
         stations: st
             .stations
             .iter()
-            .map(|s| StationJson {
-                side: s.id.side,
-                station: s.id.number,
-                arm_angle_deg: s.arm_angle_rad.to_degrees(),
-                wheel_rise_mm: s.wheel_rise_m * 1e3,
-                bump_travel_mm: s.bump_travel_m * 1e3,
-                wheel_load_n: s.wheel_load_n,
-                gas_pressure_bar: s.gas_gauge_pressure_pa / PA_PER_BAR,
-                gas_volume_l: s.gas.volume_m3 / M3_PER_L,
-                topped_out: s.topped_out,
+            .zip(&v.stations)
+            .map(|(s, station)| {
+                let bar = matches!(
+                    station.spring,
+                    trackride_core::suspension::Spring::TorsionBar(_)
+                );
+                StationJson {
+                    id: s.id.to_string(),
+                    side: s.id.side,
+                    station: s.id.number,
+                    unit: station.spring.kind(),
+                    damper: station.damper.kind(),
+                    arm_angle_deg: s.arm_angle_rad.to_degrees(),
+                    wheel_rise_mm: s.wheel_rise_m * 1e3,
+                    bump_travel_mm: s.bump_travel_m * 1e3,
+                    wheel_load_n: s.wheel_load_n,
+                    spring_torque_n_m: s.spring_torque_n_m,
+                    gas_pressure_bar: s.gas_gauge_pressure_pa.map(|p| p / PA_PER_BAR),
+                    gas_volume_l: s.gas.map(|g| g.volume_m3 / M3_PER_L),
+                    bar_torque_n_m: bar.then_some(s.spring_torque_n_m),
+                    topped_out: s.topped_out,
+                    hanging: s.hanging,
+                }
             })
             .collect(),
         hull: HullJson {
@@ -82,26 +112,50 @@ pub fn run(path: &Path, json: bool) -> Result<()> {
             &j.vehicle
         }
     );
-    println!(
-        "station  arm angle  wheel rise  bump travel  wheel load  gas pressure  gas volume  topped out"
-    );
-    println!("             (deg)        (mm)         (mm)         (kN)   (bar gauge)         (L)");
-    for (s, id) in j
-        .stations
-        .iter()
-        .zip(p.statics.stations.iter().map(|s| s.id))
-    {
-        println!(
-            "{:>7}  {:>9.2}  {:>10.1}  {:>11.1}  {:>10.2}  {:>12.1}  {:>10.3}  {}",
-            id.to_string(),
+    let gas = j.stations.iter().any(|s| s.gas_pressure_bar.is_some());
+    let bar = j.stations.iter().any(|s| s.bar_torque_n_m.is_some());
+    let mut head = String::from("station  arm angle  wheel rise  bump travel  wheel load");
+    let mut units = String::from("             (deg)        (mm)         (mm)         (kN)");
+    if gas {
+        head += "  gas pressure  gas volume";
+        units += "   (bar gauge)         (L)";
+    }
+    if bar {
+        head += "  bar torque";
+        units += "      (kN m)";
+    }
+    println!("{head}  state");
+    println!("{units}");
+    let or_dash = |x: Option<f64>, width: usize, digits: usize| match x {
+        Some(x) => format!("{x:>width$.digits$}"),
+        None => format!("{:>width$}", "-"),
+    };
+    for s in &j.stations {
+        let mut line = format!(
+            "{:>7}  {:>9.2}  {:>10.1}  {:>11.1}  {:>10.2}",
+            s.id,
             s.arm_angle_deg,
             s.wheel_rise_mm,
             s.bump_travel_mm,
             s.wheel_load_n / 1e3,
-            s.gas_pressure_bar,
-            s.gas_volume_l,
-            if s.topped_out { "yes" } else { "no" }
         );
+        if gas {
+            line += &format!(
+                "  {}  {}",
+                or_dash(s.gas_pressure_bar, 12, 1),
+                or_dash(s.gas_volume_l, 10, 3)
+            );
+        }
+        if bar {
+            line += &format!("  {}", or_dash(s.bar_torque_n_m.map(|t| t / 1e3), 10, 2));
+        }
+        let state = match (s.topped_out, s.hanging) {
+            (true, true) => "topped out, hanging",
+            (true, false) => "topped out",
+            (false, true) => "hanging",
+            (false, false) => "in travel",
+        };
+        println!("{line}  {state}");
     }
     println!(
         "hull: pitch {:+.3}° (nose-down +), roll {:+.3}° (left up +); weight {:.1} kN, largest residual {:.1e} N",

@@ -38,8 +38,7 @@ pub fn accelerations(
         let a0 = xw0 + cc * psid * psid;
         let e = cc * th + s;
         let l_psi = cc + c.below_m;
-        let f_raw =
-            c.pad_n_per_m * (x - d * th + b * ph + c.arm_cos_rho_m - cc - input.road_m[k]);
+        let f_raw = c.pad_n_per_m * (x - d * th + b * ph + c.arm_cos_rho_m - cc - input.road_m[k]);
         let lifted = model.lift_off && f_raw > c.static_load_n;
         let f = if lifted { c.static_load_n } else { f_raw };
         let spring = law.spring.torque_n_m(gamma).ok_or(GasExhausted {

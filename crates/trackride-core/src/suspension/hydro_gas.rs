@@ -188,7 +188,9 @@ mod tests {
         assert!((ride.pressure_pa(g).unwrap() - st.pressure_pa).abs() < 1e-6);
         assert_eq!(ride.torque_n_m(g), u.static_torque_n_m(g));
         let g2 = g + 0.05;
-        assert!(ride.pressure_pa(g2).unwrap() > st.pressure_pa * st.volume_m3 / u.gas_volume_at(g2));
+        assert!(
+            ride.pressure_pa(g2).unwrap() > st.pressure_pa * st.volume_m3 / u.gas_volume_at(g2)
+        );
     }
 
     #[test]
@@ -203,7 +205,10 @@ mod tests {
                 let t = |x: f64| ride.torque_n_m(x).unwrap();
                 let fd = (t(g + h) - t(g - h)) / (2.0 * h);
                 let k = ride.stiffness_n_m_per_rad(g).unwrap();
-                assert!((fd / k - 1.0).abs() < 1e-6, "{kinematics:?} {g_deg}°: {fd} vs {k}");
+                assert!(
+                    (fd / k - 1.0).abs() < 1e-6,
+                    "{kinematics:?} {g_deg}°: {fd} vs {k}"
+                );
                 let du = (ride.potential_j(g + h) - ride.potential_j(g - h)) / (2.0 * h);
                 assert!((du / t(g) - 1.0).abs() < 1e-5, "{du} vs {}", t(g));
             }

@@ -73,7 +73,10 @@ mod tests {
                 let g: f64 = f64::to_radians(g_deg);
                 let h = 1e-6;
                 let fd = (p.stroke_m(g + h) - p.stroke_m(g - h)) / (2.0 * h);
-                assert!((fd - p.moment_arm_m(g)).abs() < 1e-9, "{kinematics:?} {g_deg}°");
+                assert!(
+                    (fd - p.moment_arm_m(g)).abs() < 1e-9,
+                    "{kinematics:?} {g_deg}°"
+                );
                 let x = p.stroke_m(g);
                 assert!((p.angle_at_stroke_rad(x).unwrap() - g).abs() < 1e-12);
             }

@@ -17,12 +17,19 @@ pub struct Coefficients {
 impl Coefficients {
     /// The same coefficient both ways.
     pub fn symmetric(c: f64) -> Self {
-        Coefficients { bump: c, rebound: c }
+        Coefficients {
+            bump: c,
+            rebound: c,
+        }
     }
 
     /// The coefficient acting at arm rate ψ̇ (the rebound one at rest, where it multiplies 0).
     pub fn at(&self, psi_dot: f64) -> f64 {
-        if psi_dot > 0.0 { self.bump } else { self.rebound }
+        if psi_dot > 0.0 {
+            self.bump
+        } else {
+            self.rebound
+        }
     }
 }
 

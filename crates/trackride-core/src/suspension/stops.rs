@@ -27,7 +27,8 @@ impl Stops {
 
     /// Potential energy of the stops, J (dU/dγ = -torque).
     pub fn potential_j(&self, gamma: f64) -> f64 {
-        let over = (self.rebound_angle_rad - gamma).max(0.0) + (gamma - self.bump_angle_rad).max(0.0);
+        let over =
+            (self.rebound_angle_rad - gamma).max(0.0) + (gamma - self.bump_angle_rad).max(0.0);
         0.5 * self.stiffness_n_m_per_rad * over * over
     }
 

@@ -118,7 +118,10 @@ pub fn check(key: &str, x: f64) -> Result<f64, SpecError> {
             number(x)
         )
     } else {
-        format!("must be a finite number in {}{unit}, got {x}", l.bounds.text())
+        format!(
+            "must be a finite number in {}{unit}, got {x}",
+            l.bounds.text()
+        )
     };
     Err(SpecError::new(key, reason))
 }
@@ -131,11 +134,19 @@ mod tests {
     fn out_of_range_values_name_the_key_and_the_range() {
         let e = check("hull.mass_kg", 1e-300).unwrap_err();
         assert_eq!(e.key, "hull.mass_kg");
-        assert!(e.reason.contains("[100, 200000] kg") && e.reason.contains("got 1e-300"), "{e}");
+        assert!(
+            e.reason.contains("[100, 200000] kg") && e.reason.contains("got 1e-300"),
+            "{e}"
+        );
         assert!(check("suspension.bar_free_angle_deg", 180.0).is_err());
         assert!(check("suspension.bar_free_angle_deg", 0.0).is_err());
         assert_eq!(check("suspension.bar_free_angle_deg", 60.0), Ok(60.0));
-        assert!(check("driver.x_m", f64::NAN).unwrap_err().reason.contains("finite"));
+        assert!(
+            check("driver.x_m", f64::NAN)
+                .unwrap_err()
+                .reason
+                .contains("finite")
+        );
         assert!(check("damper.coefficient_n_s_per_m", -1.0).is_err());
         assert_eq!(check("damper.coefficient_n_s_per_m", 0.0), Ok(0.0));
     }

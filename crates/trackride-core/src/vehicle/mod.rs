@@ -8,7 +8,9 @@ mod per_station;
 pub mod spec;
 mod validate;
 
-pub use per_station::{Layout, MAX_PER_SIDE, MAX_STATIONS, MIN_PER_SIDE, PerStation, Side, StationId};
+pub use per_station::{
+    Layout, MAX_PER_SIDE, MAX_STATIONS, MIN_PER_SIDE, PerStation, Side, StationId,
+};
 pub use spec::{
     CASE_A_PRESSURES_BAR, CASE_B_PRESSURES_BAR, DamperKind, DamperSpec, DriverSpec, HullSpec,
     KinematicsSpec, SpringKind, StationsSpec, SuspensionSpec, VehicleSpec,

@@ -228,9 +228,7 @@ impl<'de, T: Deserialize<'de>> Deserialize<'de> for PerStation<T> {
 struct PerStationVisitor<T>(PhantomData<T>);
 
 impl<T> PerStationVisitor<T> {
-    fn scalar<'de, E: de::Error>(
-        v: impl de::IntoDeserializer<'de, E>,
-    ) -> Result<PerStation<T>, E>
+    fn scalar<'de, E: de::Error>(v: impl de::IntoDeserializer<'de, E>) -> Result<PerStation<T>, E>
     where
         T: Deserialize<'de>,
     {

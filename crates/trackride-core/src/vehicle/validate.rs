@@ -10,8 +10,8 @@ use super::spec::{DamperKind, KinematicsSpec, SpringKind, VehicleSpec};
 use super::{Hull, Station, Vehicle};
 use crate::error::SpecError;
 use crate::suspension::{
-    Coefficients, Damper, HydroGas, Kinematics, Piston, PistonDamper, RotaryDamper, Spring,
-    Stops, TorsionBar,
+    Coefficients, Damper, HydroGas, Kinematics, Piston, PistonDamper, RotaryDamper, Spring, Stops,
+    TorsionBar,
 };
 use crate::units::{M3_PER_L, PA_PER_BAR, deg};
 
@@ -43,12 +43,7 @@ fn kind_values(
 }
 
 /// A kind-specific scalar with a default.
-fn kind_scalar(
-    key: &str,
-    v: Option<f64>,
-    default: f64,
-    needed: bool,
-) -> Result<f64, SpecError> {
+fn kind_scalar(key: &str, v: Option<f64>, default: f64, needed: bool) -> Result<f64, SpecError> {
     match (v, needed) {
         (Some(x), true) => limits::check(key, x),
         (None, true) => Ok(default),
@@ -61,7 +56,12 @@ fn kind_scalar(
 }
 
 /// "station L2 has a hydro-gas unit", for the first station matching `pred`.
-fn first_needing<T>(layout: Layout, kinds: &[T], pred: impl Fn(&T) -> bool, what: &str) -> Option<String> {
+fn first_needing<T>(
+    layout: Layout,
+    kinds: &[T],
+    pred: impl Fn(&T) -> bool,
+    what: &str,
+) -> Option<String> {
     kinds
         .iter()
         .position(pred)
@@ -79,7 +79,10 @@ impl VehicleSpec {
             ("stations.pivot_below_cg_m", s.pivot_below_cg_m.per_side()),
             ("stations.arm_length_m", s.arm_length_m.per_side()),
             ("stations.unsprung_mass_kg", s.unsprung_mass_kg.per_side()),
-            ("stations.pad_stiffness_n_per_m", s.pad_stiffness_n_per_m.per_side()),
+            (
+                "stations.pad_stiffness_n_per_m",
+                s.pad_stiffness_n_per_m.per_side(),
+            ),
             ("stations.rebound_angle_deg", s.rebound_angle_deg.per_side()),
             ("stations.bump_angle_deg", s.bump_angle_deg.per_side()),
             ("suspension.kind", u.kind.per_side()),
@@ -97,10 +100,22 @@ impl VehicleSpec {
             ("suspension.bar_rate_n_m_per_rad", &u.bar_rate_n_m_per_rad),
             ("suspension.bar_free_angle_deg", &u.bar_free_angle_deg),
             ("damper.coefficient_n_s_per_m", &d.coefficient_n_s_per_m),
-            ("damper.bump_coefficient_n_s_per_m", &d.bump_coefficient_n_s_per_m),
-            ("damper.rebound_coefficient_n_s_per_m", &d.rebound_coefficient_n_s_per_m),
-            ("damper.coefficient_n_m_s_per_rad", &d.coefficient_n_m_s_per_rad),
-            ("damper.bump_coefficient_n_m_s_per_rad", &d.bump_coefficient_n_m_s_per_rad),
+            (
+                "damper.bump_coefficient_n_s_per_m",
+                &d.bump_coefficient_n_s_per_m,
+            ),
+            (
+                "damper.rebound_coefficient_n_s_per_m",
+                &d.rebound_coefficient_n_s_per_m,
+            ),
+            (
+                "damper.coefficient_n_m_s_per_rad",
+                &d.coefficient_n_m_s_per_rad,
+            ),
+            (
+                "damper.bump_coefficient_n_m_s_per_rad",
+                &d.bump_coefficient_n_m_s_per_rad,
+            ),
             (
                 "damper.rebound_coefficient_n_m_s_per_rad",
                 &d.rebound_coefficient_n_m_s_per_rad,
@@ -150,10 +165,7 @@ impl VehicleSpec {
         let h = &self.hull;
         let hull = Hull {
             mass_kg: limits::check("hull.mass_kg", h.mass_kg)?,
-            pitch_inertia_kg_m2: limits::check(
-                "hull.pitch_inertia_kg_m2",
-                h.pitch_inertia_kg_m2,
-            )?,
+            pitch_inertia_kg_m2: limits::check("hull.pitch_inertia_kg_m2", h.pitch_inertia_kg_m2)?,
             roll_inertia_kg_m2: limits::check("hull.roll_inertia_kg_m2", h.roll_inertia_kg_m2)?,
             cg_from_rear_m: limits::check("hull.cg_from_rear_m", h.cg_from_rear_m)?,
             track_width_m: limits::check("hull.track_width_m", h.track_width_m)?,
@@ -192,7 +204,11 @@ impl VehicleSpec {
         let d = values(layout, "stations.pivot_below_cg_m", &s.pivot_below_cg_m)?;
         let arm = values(layout, "stations.arm_length_m", &s.arm_length_m)?;
         let m = values(layout, "stations.unsprung_mass_kg", &s.unsprung_mass_kg)?;
-        let kt = values(layout, "stations.pad_stiffness_n_per_m", &s.pad_stiffness_n_per_m)?;
+        let kt = values(
+            layout,
+            "stations.pad_stiffness_n_per_m",
+            &s.pad_stiffness_n_per_m,
+        )?;
         let alpha = values(layout, "stations.rebound_angle_deg", &s.rebound_angle_deg)?;
         let bump = values(layout, "stations.bump_angle_deg", &s.bump_angle_deg)?;
 
@@ -212,10 +228,18 @@ impl VehicleSpec {
             |k| *k == SpringKind::TorsionBar,
             "a torsion bar",
         );
-        let piston_station =
-            first_needing(layout, &dampers, |k| *k == DamperKind::Piston, "a piston damper");
-        let rotary_station =
-            first_needing(layout, &dampers, |k| *k == DamperKind::Rotary, "a rotary damper");
+        let piston_station = first_needing(
+            layout,
+            &dampers,
+            |k| *k == DamperKind::Piston,
+            "a piston damper",
+        );
+        let rotary_station = first_needing(
+            layout,
+            &dampers,
+            |k| *k == DamperKind::Rotary,
+            "a rotary damper",
+        );
         let line_station = gas_station.clone().or(piston_station.clone());
 
         let kstop = values(
@@ -492,7 +516,10 @@ mod tests {
 
         let mut s = VehicleSpec::default();
         s.damper.coefficient_n_s_per_m = Some(PerStation::uniform(-1.0));
-        assert_eq!(s.validate().unwrap_err().key, "damper.coefficient_n_s_per_m");
+        assert_eq!(
+            s.validate().unwrap_err().key,
+            "damper.coefficient_n_s_per_m"
+        );
     }
 
     /// A 5-station torsion-bar vehicle with rotary dampers, as a vehicle file writes it.
@@ -543,7 +570,10 @@ mod tests {
         s.stations.arm_length_m = PerStation::both_sides(vec![0.5; 7]);
         let e = s.validate().unwrap_err();
         assert_eq!(e.key, "stations.arm_length_m");
-        assert!(e.reason.contains("7 values") && e.reason.contains("has 5"), "{e}");
+        assert!(
+            e.reason.contains("7 values") && e.reason.contains("has 5"),
+            "{e}"
+        );
 
         let mut s = five_station_bars();
         s.stations.count = Some(6);
@@ -581,7 +611,10 @@ mod tests {
 
         let mut s = five_station_bars();
         s.suspension.bar_rate_n_m_per_rad = Some(PerStation::uniform(0.0));
-        assert_eq!(s.validate().unwrap_err().key, "suspension.bar_rate_n_m_per_rad");
+        assert_eq!(
+            s.validate().unwrap_err().key,
+            "suspension.bar_rate_n_m_per_rad"
+        );
 
         for bad in [0.0, 180.0, -5.0] {
             let mut s = five_station_bars();

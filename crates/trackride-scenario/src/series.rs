@@ -1,0 +1,130 @@
+//! The time series of a run: one row of named columns per output sample, as
+//! `timeseries.csv` writes it and the bindings return it. SI units as the names say; gas
+//! pressures in bar gauge. Per-station columns follow the vehicle: `arm_angle_<id>_rad`,
+//! `pad_force_<id>_n` and `road_<id>_m` for every station, `gas_pressure_<id>_bar` for the
+//! stations with a hydro-gas unit, `bar_torque_<id>_n_m` for those with a torsion bar, and
+//! `damper_power_<id>_w` for every station (the columns of the paper's tank come first, in the
+//! order they have always had).
+
+use trackride_core::Sample;
+use trackride_core::suspension::Spring;
+use trackride_core::units::PA_PER_BAR;
+use trackride_core::vehicle::Vehicle;
+
+/// The hull and driver columns, in order.
+pub const HULL_COLUMNS: [&str; 10] = [
+    "t",
+    "distance",
+    "bounce",
+    "pitch",
+    "roll",
+    "bounce_acc",
+    "pitch_acc",
+    "roll_acc",
+    "driver_acc",
+    "driver_disp",
+];
+
+/// Which columns a vehicle's run has, and how a sample fills them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeriesLayout {
+    names: Vec<String>,
+    /// Stations with a hydro-gas unit, and with a torsion bar.
+    gas: Vec<usize>,
+    bar: Vec<usize>,
+}
+
+impl SeriesLayout {
+    pub fn new(v: &Vehicle) -> SeriesLayout {
+        let ids: Vec<String> = v.stations.iter().map(|s| s.id.to_string()).collect();
+        let kind = |want: fn(&Spring) -> bool| -> Vec<usize> {
+            (0..v.stations.len())
+                .filter(|&k| want(&v.stations[k].spring))
+                .collect()
+        };
+        let gas = kind(|s| matches!(s, Spring::HydroGas(_)));
+        let bar = kind(|s| matches!(s, Spring::TorsionBar(_)));
+        let mut names: Vec<String> = HULL_COLUMNS.iter().map(|s| s.to_string()).collect();
+        let all: Vec<usize> = (0..ids.len()).collect();
+        for (what, unit, stations) in [
+            ("arm_angle", "rad", &all),
+            ("pad_force", "n", &all),
+            ("gas_pressure", "bar", &gas),
+            ("road", "m", &all),
+            ("bar_torque", "n_m", &bar),
+            ("damper_power", "w", &all),
+        ] {
+            names.extend(
+                stations
+                    .iter()
+                    .map(|&k| format!("{what}_{}_{unit}", ids[k])),
+            );
+        }
+        SeriesLayout { names, gas, bar }
+    }
+
+    /// Column names, in order.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Values per row.
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+
+    /// Append the values of one sample, in column order.
+    pub fn push_row(&self, s: &Sample<'_>, out: &mut Vec<f64>) {
+        let q = s.state;
+        let a = s.accelerations;
+        out.extend_from_slice(&[
+            s.t_s,
+            s.distance_m,
+            q[0],
+            q[1],
+            q[2],
+            a[0],
+            a[1],
+            a[2],
+            s.driver_acc_m_s2,
+            s.driver_disp_m,
+        ]);
+        out.extend(s.stations.iter().map(|st| st.arm_angle_rad));
+        out.extend(s.stations.iter().map(|st| st.contact_force_n));
+        out.extend(
+            self.gas
+                .iter()
+                .map(|&k| s.stations[k].gas_gauge_pressure_pa / PA_PER_BAR),
+        );
+        out.extend_from_slice(s.road_m);
+        out.extend(self.bar.iter().map(|&k| s.stations[k].spring_torque_n_m));
+        out.extend(s.stations.iter().map(|st| st.damper_power_w));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use trackride_core::vehicle::VehicleSpec;
+
+    #[test]
+    fn the_paper_tank_keeps_its_columns_and_a_bar_vehicle_gets_bar_torques() {
+        let paper = SeriesLayout::new(&VehicleSpec::default().validate().unwrap());
+        let n = paper.names();
+        assert_eq!(n[10], "arm_angle_L1_rad");
+        assert_eq!(n[10 + 14 + 14], "gas_pressure_L1_bar");
+        assert_eq!(n[10 + 3 * 14], "road_L1_m");
+        assert_eq!(n[10 + 4 * 14], "damper_power_L1_w");
+        assert_eq!(paper.len(), 10 + 5 * 14);
+        let m113: VehicleSpec =
+            toml::from_str(include_str!("../../../examples/m113-vehicle.toml")).unwrap();
+        let bars = SeriesLayout::new(&m113.validate().unwrap());
+        assert!(bars.names().iter().all(|c| !c.starts_with("gas_pressure")));
+        assert!(bars.names().contains(&"bar_torque_R5_n_m".to_string()));
+        assert_eq!(bars.len(), 10 + 5 * 10);
+    }
+}
