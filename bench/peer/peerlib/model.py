@@ -57,8 +57,10 @@ class Model:
         stroke, _ = stroke_and_arm(self.case, self.rho + y[3 : self.dof])
         return (self.vc - self.area * stroke) / self.vc
 
-    def accelerations(self, y: np.ndarray, road: np.ndarray) -> np.ndarray:
-        """q'' (3 + K) at state y with the ground heights `road` under the wheels (m)."""
+    def accelerations(self, y: np.ndarray, road: np.ndarray, arm_torque=0.0) -> np.ndarray:
+        """q'' (3 + K) at state y with the ground heights `road` under the wheels (m).
+        `arm_torque` (N m per station, +gamma sense, between arm and hull like the stops) is
+        an extra input for linearisations; 0 in a ride run."""
         k, dof = self.k, self.dof
         x, theta, phi = y[0], y[1], y[2]
         thetad = y[dof + 1]
@@ -83,7 +85,7 @@ class Model:
         gas = (p_abs - self.patm) * self.area * moment_arm
         t_static = self.net_static * s  # T_st,k(gamma) = (N_k - m g) L sin gamma
         damping = self.damper * moment_arm * moment_arm * psid
-        arm_load = gas - t_static + damping + pad * s - stop_torque(self.case, gamma)
+        arm_load = gas - t_static + damping + pad * s - stop_torque(self.case, gamma) - arm_torque
 
         # X_w'' = e.u + C theta psi'' + g,  a = X_w'' + X_psi'',  u = [X'', theta'', phi'']
         e = np.vstack((np.ones(k), -dist, self.b))

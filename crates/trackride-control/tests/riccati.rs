@@ -350,3 +350,45 @@ fn the_lyapunov_solution_of_a_random_stable_system_has_a_rounding_level_residual
         );
     }
 }
+
+/// A matrix from one of the CSV files of tests/reference/paper_tank (`#` lines skipped).
+fn csv_matrix(text: &str) -> DMatrix<f64> {
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split(',').map(|v| v.trim().parse().unwrap()).collect())
+        .collect();
+    DMatrix::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
+}
+
+#[test]
+fn the_linearised_paper_tank_matches_scipy() {
+    // tests/reference/paper_tank.py: 34 states (hull modes near 0.6-0.9 Hz, wheel hop near
+    // 17-19 Hz), a torque on each of the 14 arms, the driver's acceleration weighted with its
+    // feedthrough (cross term, R nearly singular), SciPy 1.17.1 solve_continuous_are
+    macro_rules! load {
+        ($name:literal) => {
+            csv_matrix(include_str!(concat!(
+                "reference/paper_tank/",
+                $name,
+                ".csv"
+            )))
+        };
+    }
+    let plant = Plant::new(load!("a"), load!("b")).unwrap();
+    let cost = QuadraticCost::with_cross_term(load!("q"), load!("r"), load!("n")).unwrap();
+    let design = lqr(&plant, &cost).unwrap();
+    let (x, k) = (load!("x"), load!("k"));
+    let dx = (&design.riccati - &x).norm() / x.norm();
+    let dk = (&design.gain - &k).norm() / k.norm();
+    assert!(dx < 1e-9, "X differs from SciPy's by {dx:e}");
+    assert!(dk < 1e-7, "K differs from SciPy's by {dk:e}");
+    let p = Problem {
+        name: "paper tank".into(),
+        plant,
+        cost,
+    };
+    let residual = riccati_residual(&p, &design.riccati);
+    assert!(residual < 1e-12, "residual {residual:e}");
+    assert!(design.closed_loop_eigenvalues.iter().all(|l| l.re < -1.0));
+}
