@@ -163,8 +163,8 @@ impl Observer for TimeseriesCsv {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use trackride_core::StationState;
     use trackride_core::vehicle::VehicleSpec;
+    use trackride_core::{StationRecords, StationState};
 
     /// The paper tank's layout: 14 stations, 17 degrees of freedom.
     const STATIONS: usize = 14;
@@ -187,13 +187,19 @@ mod tests {
             let x = i as f64;
             let state: [f64; STATE] = std::array::from_fn(|j| x + j as f64 * 0.1);
             let acc: [f64; DOF] = std::array::from_fn(|j| -x - j as f64 * 1e-3);
-            let st = [StationState {
-                arm_angle_rad: 0.5,
-                contact_force_n: x * 3.0,
-                gas_gauge_pressure_pa: 2e6,
-                damper_power_w: x * 1e-7,
-                ..Default::default()
-            }; STATIONS];
+            let mut st = StationRecords::new(STATIONS);
+            for k in 0..STATIONS {
+                st.set(
+                    k,
+                    StationState {
+                        arm_angle_rad: 0.5,
+                        contact_force_n: x * 3.0,
+                        gas_gauge_pressure_pa: 2e6,
+                        damper_power_w: x * 1e-7,
+                        ..Default::default()
+                    },
+                );
+            }
             let mut road = [x * 1e-7; STATIONS];
             road[0] = -x - 0.456_789_123;
             csv.observe(&Sample {

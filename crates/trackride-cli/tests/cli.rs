@@ -164,7 +164,12 @@ fn a_negative_mass_names_the_key_and_station() {
     let o = trackride(&["static", v.to_str().unwrap()], tmp.path());
     fails_with(
         &o,
-        &["v.toml", "stations.unsprung_mass_kg", "L3", "plausible range"],
+        &[
+            "v.toml",
+            "stations.unsprung_mass_kg",
+            "L3",
+            "plausible range",
+        ],
     );
     // the same error through a scenario leaves no output behind
     let s = scenario(tmp.path(), &v, "");

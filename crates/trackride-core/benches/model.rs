@@ -3,7 +3,7 @@
 //! the same with the terrain / integration / post-processing split.
 
 use divan::{Bencher, black_box};
-use trackride_core::eom::{Excitation, StationState, naive};
+use trackride_core::eom::{Excitation, StationRecords, naive};
 use trackride_core::vehicle::{Layout, VehicleSpec};
 use trackride_core::{
     IntegratorChoice, Observer, Prepared, Recorder, RunParameters, Sample, SummaryBuilder,
@@ -34,7 +34,7 @@ fn state() -> ([f64; STATE], [f64; STATIONS]) {
 fn rhs_arrow(b: Bencher) {
     let p = prepared();
     let (y, road) = state();
-    let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
+    let (mut qdd, mut out) = ([0.0; DOF], StationRecords::new(STATIONS));
     b.bench_local(|| {
         p.model
             .accelerations(
@@ -52,7 +52,7 @@ fn rhs_arrow(b: Bencher) {
 fn rhs_naive_dense_lu(b: Bencher) {
     let p = prepared();
     let (y, road) = state();
-    let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
+    let (mut qdd, mut out) = ([0.0; DOF], StationRecords::new(STATIONS));
     b.bench_local(|| {
         naive::accelerations(
             &p.model,
@@ -100,7 +100,7 @@ fn recorded() -> (Prepared, Vec<StateAndRoad>) {
 #[divan::bench]
 fn rhs_arrow_recorded_states(b: Bencher) {
     let (p, states) = recorded();
-    let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
+    let (mut qdd, mut out) = ([0.0; DOF], StationRecords::new(STATIONS));
     let mut i = 0;
     b.bench_local(|| {
         let (y, road) = &states[i % states.len()];
@@ -123,7 +123,7 @@ fn rhs_arrow_recorded_states(b: Bencher) {
 #[divan::bench]
 fn rhs_arrow_chained(b: Bencher) {
     let (p, states) = recorded();
-    let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
+    let (mut qdd, mut out) = ([0.0; DOF], StationRecords::new(STATIONS));
     let mut i = 0;
     b.bench_local(|| {
         let (y, road) = &states[i % states.len()];
@@ -145,7 +145,7 @@ fn rhs_arrow_chained(b: Bencher) {
 #[divan::bench]
 fn rhs_naive_recorded_states(b: Bencher) {
     let (p, states) = recorded();
-    let (mut qdd, mut out) = ([0.0; DOF], [StationState::default(); STATIONS]);
+    let (mut qdd, mut out) = ([0.0; DOF], StationRecords::new(STATIONS));
     let mut i = 0;
     b.bench_local(|| {
         let (y, road) = &states[i % states.len()];

@@ -23,7 +23,7 @@ pub mod suspension;
 pub mod units;
 pub mod vehicle;
 
-pub use eom::{Excitation, StationState};
+pub use eom::{Excitation, StationRecords, StationState};
 pub use error::{SimulationError, SpecError, StaticError};
 pub use integrate::IntegratorChoice;
 pub use simulate::{Formulation, Ignore, Observer, RunParameters, RunStats, Sample, WheelPath};

@@ -5,7 +5,7 @@
 //! count (`eom::sizes`).
 
 use crate::eom::sizes::for_station_count;
-use crate::eom::{Excitation, GasExhausted, Model, StationState};
+use crate::eom::{Excitation, GasExhausted, Model, StationRecords};
 use crate::error::SimulationError;
 use crate::integrate::{
     Adaptive, AdaptiveMethod, Dopri5, IntegrationError, Integrator, IntegratorChoice,
@@ -73,8 +73,8 @@ pub struct Sample<'a> {
     pub driver_acc_m_s2: f64,
     /// Driver's vertical displacement from static, m.
     pub driver_disp_m: f64,
-    /// One record per station.
-    pub stations: &'a [StationState],
+    /// Each station's results.
+    pub stations: &'a StationRecords,
     /// Terrain height under each wheel, m.
     pub road_m: &'a [f64],
 }
@@ -136,7 +136,7 @@ pub trait Formulation: Sync {
         y: &[f64],
         input: &Excitation,
         qdd: &mut [f64],
-        out: &mut [StationState],
+        out: &mut StationRecords,
     ) -> Result<(), GasExhausted>;
     /// Driver's vertical acceleration, m/s² (MODEL.md §7).
     fn driver_acceleration(&self, y: &[f64], qdd: &[f64]) -> f64;
@@ -157,7 +157,7 @@ impl Formulation for Model {
         y: &[f64],
         input: &Excitation,
         qdd: &mut [f64],
-        out: &mut [StationState],
+        out: &mut StationRecords,
     ) -> Result<(), GasExhausted> {
         Model::accelerations(self, y, input, qdd, out)
     }
@@ -184,7 +184,7 @@ impl Formulation for Naive<'_> {
         y: &[f64],
         input: &Excitation,
         qdd: &mut [f64],
-        out: &mut [StationState],
+        out: &mut StationRecords,
     ) -> Result<(), GasExhausted> {
         crate::eom::naive::accelerations(self.0, y, input, qdd, out)
     }
@@ -207,7 +207,7 @@ struct Driven<'a, const N: usize, const D: usize, const S: usize> {
     speed_m_s: f64,
     heights: [f64; N],
     qdd: [f64; D],
-    stations: [StationState; N],
+    stations: StationRecords,
 }
 
 impl<'a, const N: usize, const D: usize, const S: usize> Driven<'a, N, D, S> {
@@ -231,7 +231,7 @@ impl<'a, const N: usize, const D: usize, const S: usize> Driven<'a, N, D, S> {
             speed_m_s,
             heights: [0.0; N],
             qdd: [0.0; D],
-            stations: [StationState::default(); N],
+            stations: StationRecords::new(N),
         }
     }
 
@@ -301,12 +301,7 @@ impl<const N: usize, const D: usize, const S: usize> OdeSystem<S> for Driven<'_,
     }
     /// Three bits per station: lifted off, on the rebound stop, on the bump stop.
     fn regime(&self) -> u128 {
-        self.stations.iter().enumerate().fold(0, |bits, (k, s)| {
-            let b = s.lifted_off as u128
-                | (s.on_rebound_stop as u128) << 1
-                | (s.on_bump_stop as u128) << 2;
-            bits | b << (3 * k)
-        })
+        self.stations.regime()
     }
 }
 

@@ -252,14 +252,19 @@ impl Observer for SummaryBuilder {
         self.pitch.add(q[1]);
         self.roll.add(q[2]);
         self.driver_disp.add(s.driver_disp_m);
+        let st = s.stations;
+        for (k, c) in st.contacts().enumerate() {
+            self.rebound[k].add(c.rebound);
+            self.bump[k].add(c.bump);
+            self.lift[k].add(c.lifted);
+        }
+        for (peak, f) in self.peak_force.iter_mut().zip(st.contact_force_n()) {
+            *peak = peak.max(*f);
+        }
         let mut power = 0.0;
-        for (k, st) in s.stations.iter().enumerate() {
-            self.rebound[k].add(st.on_rebound_stop);
-            self.bump[k].add(st.on_bump_stop);
-            self.lift[k].add(st.lifted_off);
-            self.peak_force[k] = self.peak_force[k].max(st.contact_force_n);
-            self.damper_energy[k] += st.damper_power_w;
-            power += st.damper_power_w;
+        for (e, p) in self.damper_energy.iter_mut().zip(st.damper_power_w()) {
+            *e += p;
+            power += p;
         }
         self.damper_total.add(power);
         self.damper_sum += power;
@@ -285,7 +290,8 @@ pub struct Recorder {
 
 impl Observer for Recorder {
     fn observe(&mut self, s: &Sample<'_>) {
-        let each = |f: fn(&crate::eom::StationState) -> f64| s.stations.iter().map(f).collect();
+        let each =
+            |f: fn(&crate::eom::StationState) -> f64| s.stations.iter().map(|st| f(&st)).collect();
         self.t_s.push(s.t_s);
         self.state.push(s.state.to_vec());
         self.accelerations.push(s.accelerations.to_vec());
@@ -303,10 +309,10 @@ impl Observer for Recorder {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::eom::StationState;
+    use crate::eom::StationRecords;
 
     fn feed(b: &mut SummaryBuilder) {
-        let stations = [StationState::default(); 14];
+        let stations = StationRecords::new(14);
         let road = [0.0; 14];
         for i in 0..1000 {
             let t = i as f64 / 100.0;

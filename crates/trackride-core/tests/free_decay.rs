@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use nalgebra::{Complex, DMatrix};
 use trackride_core::vehicle::VehicleSpec;
-use trackride_core::{Excitation, IntegratorChoice, Observer, Sample, StationState};
+use trackride_core::{Excitation, IntegratorChoice, Observer, Sample, StationRecords};
 
 /// The paper tank: 14 stations, 17 degrees of freedom, 34 states.
 const STATIONS: usize = 14;
@@ -15,7 +15,7 @@ const STATE: usize = 34;
 
 fn rhs(p: &trackride_core::Prepared, y: &[f64; STATE]) -> [f64; STATE] {
     let mut qdd = [0.0; DOF];
-    let mut out = [StationState::default(); STATIONS];
+    let mut out = StationRecords::new(STATIONS);
     p.model
         .accelerations(y, &Excitation::road(&[0.0; STATIONS]), &mut qdd, &mut out)
         .unwrap();

@@ -5,7 +5,7 @@
 
 use crate::error::{LinearError, positive};
 use nalgebra::{DMatrix, DVector};
-use trackride_core::{Excitation, Formulation, StationState};
+use trackride_core::{Excitation, Formulation, StationRecords};
 
 /// Numerical settings of the linearisation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,7 +58,7 @@ fn jacobians(f: &dyn Formulation, h: f64) -> Result<(DMatrix<f64>, DMatrix<f64>)
     let state = 2 * dof;
     let eval = |y: &[f64], road: &[f64]| -> Result<Vec<f64>, LinearError> {
         let mut qdd = vec![0.0; dof];
-        let mut out = vec![StationState::default(); n];
+        let mut out = StationRecords::new(n);
         f.accelerations(y, &Excitation::road(road), &mut qdd, &mut out)
             .map_err(|e| {
                 LinearError::Linearisation(format!(

@@ -20,7 +20,7 @@ pub use statics::MultibodyStatics;
 use kinematics::{ArmGeometry, Attitude, V3};
 use nalgebra::Matrix3;
 use trackride_core::Formulation;
-use trackride_core::eom::{Excitation, GasExhausted, StationState};
+use trackride_core::eom::{Excitation, GasExhausted, StationRecords, StationState};
 use trackride_core::suspension::{
     Damper, DamperLaw, RideLaw, RideSpring, Spring, SpringLaw, Stops,
 };
@@ -195,7 +195,7 @@ impl MultibodyModel {
         qd: &[f64],
         input: &Excitation,
         law: Law,
-        out: &mut [StationState],
+        out: &mut StationRecords,
     ) -> Result<Arrow, GasExhausted> {
         let g = self.gravity_m_s2;
         let att = Attitude::new(q[1], q[2], qd[1], qd[2]);
@@ -283,16 +283,19 @@ impl MultibodyModel {
             }
             arm_inertia[k] = m * dw.dot(&dw);
             arm_rhs[k] = force.dot(&dw) + torque - m * dw.dot(&bias);
-            out[k] = StationState {
-                arm_angle_rad: gamma,
-                contact_force_n: pad,
-                gas_gauge_pressure_pa: gauge.unwrap_or(0.0),
-                spring_torque_n_m: spring,
-                damper_power_w: damper * gamma_dot,
-                on_rebound_stop: on_rebound,
-                on_bump_stop: on_bump,
-                lifted_off: lifted,
-            };
+            out.set(
+                k,
+                StationState {
+                    arm_angle_rad: gamma,
+                    contact_force_n: pad,
+                    gas_gauge_pressure_pa: gauge.unwrap_or(0.0),
+                    spring_torque_n_m: spring,
+                    damper_power_w: damper * gamma_dot,
+                    on_rebound_stop: on_rebound,
+                    on_bump_stop: on_bump,
+                    lifted_off: lifted,
+                },
+            );
         }
         Ok(Arrow {
             hull,
@@ -306,7 +309,7 @@ impl MultibodyModel {
     /// Generalised forces at rest with the static law: zero at static equilibrium.
     fn static_residuals(&self, q: &[f64]) -> Result<Vec<f64>, GasExhausted> {
         let n = self.stations.len();
-        let mut out = vec![StationState::default(); n];
+        let mut out = StationRecords::new(n);
         let road = vec![0.0; n];
         let a = self.assemble(
             q,
@@ -335,7 +338,7 @@ impl Formulation for MultibodyModel {
         y: &[f64],
         input: &Excitation,
         qdd: &mut [f64],
-        out: &mut [StationState],
+        out: &mut StationRecords,
     ) -> Result<(), GasExhausted> {
         let (q, qd) = self.absolute(y);
         let a = self.assemble(&q, &qd, input, Law::Ride, out)?;
@@ -429,7 +432,7 @@ mod tests {
     fn lagrange_residuals(name: &str, mb: &MultibodyModel, road: &[f64], y: &[f64]) {
         let dof = mb.dof();
         let mut qdd = vec![0.0; dof];
-        let mut out = vec![StationState::default(); road.len()];
+        let mut out = StationRecords::new(road.len());
         Formulation::accelerations(mb, y, &Excitation::road(road), &mut qdd, &mut out).unwrap();
         let t = |y: &[f64]| mb.energy(y, road).kinetic_j;
         let v = |y: &[f64]| mb.energy(y, road).potential_j;
@@ -469,7 +472,7 @@ mod tests {
             let mb = MultibodyModel::new(&v, MultibodyOptions::for_vehicle(&v)).unwrap();
             let n = mb.layout.count();
             let mut qdd = vec![1.0; mb.dof()];
-            let mut out = vec![StationState::default(); n];
+            let mut out = StationRecords::new(n);
             let zero = vec![0.0; 2 * mb.dof()];
             let road = vec![0.0; n];
             Formulation::accelerations(&mb, &zero, &Excitation::road(&road), &mut qdd, &mut out)

@@ -6,7 +6,7 @@
 use super::{Law, MultibodyModel};
 use crate::error::MultibodyError;
 use nalgebra::{DMatrix, DVector};
-use trackride_core::eom::{Excitation, StationState};
+use trackride_core::eom::{Excitation, StationRecords};
 use trackride_core::suspension::{GasState, SpringLaw};
 use trackride_core::vehicle::Layout;
 
@@ -176,7 +176,7 @@ pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, Multibod
         }
     }
     let n = model.stations.len();
-    let mut out = vec![StationState::default(); n];
+    let mut out = StationRecords::new(n);
     let road = vec![0.0; n];
     model
         .assemble(
@@ -201,7 +201,7 @@ pub(super) fn solve(model: &MultibodyModel) -> Result<MultibodyStatics, Multibod
         pitch_rad: q[1],
         roll_rad: q[2],
         arm_angle_rad: q[3..].to_vec(),
-        wheel_load_n: out.iter().map(|o| o.contact_force_n).collect(),
+        wheel_load_n: out.contact_force_n().to_vec(),
         gas: model
             .stations
             .iter()

@@ -48,7 +48,7 @@ impl Observer for EnergyTrace<'_> {
         self.kinetic_j.push(e.kinetic_j);
         self.damper_w
             .push(s.stations.iter().map(|st| st.damper_power_w).sum());
-        for st in s.stations {
+        for st in s.stations.iter() {
             self.arm_range = (
                 self.arm_range.0.min(st.arm_angle_rad),
                 self.arm_range.1.max(st.arm_angle_rad),

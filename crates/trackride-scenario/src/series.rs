@@ -93,16 +93,15 @@ impl SeriesLayout {
             s.driver_acc_m_s2,
             s.driver_disp_m,
         ]);
-        out.extend(s.stations.iter().map(|st| st.arm_angle_rad));
-        out.extend(s.stations.iter().map(|st| st.contact_force_n));
-        out.extend(
-            self.gas
-                .iter()
-                .map(|&k| s.stations[k].gas_gauge_pressure_pa / PA_PER_BAR),
-        );
+        let st = s.stations;
+        out.extend_from_slice(st.arm_angle_rad());
+        out.extend_from_slice(st.contact_force_n());
+        let gauge = st.gas_gauge_pressure_pa();
+        out.extend(self.gas.iter().map(|&k| gauge[k] / PA_PER_BAR));
         out.extend_from_slice(s.road_m);
-        out.extend(self.bar.iter().map(|&k| s.stations[k].spring_torque_n_m));
-        out.extend(s.stations.iter().map(|st| st.damper_power_w));
+        let torque = st.spring_torque_n_m();
+        out.extend(self.bar.iter().map(|&k| torque[k]));
+        out.extend_from_slice(st.damper_power_w());
     }
 }
 

@@ -6,7 +6,7 @@
 //! fast evaluation computes (the tests hold the two together) and measures what the arrow
 //! solve, the coefficient tables and the inlined elementary functions buy.
 
-use super::{Excitation, GasExhausted, Model, StationState};
+use super::{Excitation, GasExhausted, Model, StationRecords, StationState};
 use crate::suspension::{DamperLaw, RideLaw};
 
 /// q̈ of `Model::accelerations`, computed the generic way.
@@ -15,7 +15,7 @@ pub fn accelerations(
     y: &[f64],
     input: &Excitation,
     qdd: &mut [f64],
-    out: &mut [StationState],
+    out: &mut StationRecords,
 ) -> Result<(), GasExhausted> {
     let dof = model.layout.dof();
     let (x, th, ph) = (y[0], y[1], y[2]);
@@ -72,16 +72,19 @@ pub fn accelerations(
         a[j][2] = m * s * b;
         a[j][j] = m * c.arm_m * c.arm_m + m * s * cc * th;
         rhs[j] = -m * s * xw0 - q_k;
-        out[k] = StationState {
-            arm_angle_rad: gamma,
-            contact_force_n: c.static_load_n - f,
-            gas_gauge_pressure_pa: law.spring.gauge_pressure_pa(gamma).unwrap_or(0.0),
-            spring_torque_n_m: spring,
-            damper_power_w: law.damper.power_w(gamma, psid),
-            on_rebound_stop: law.stops.on_rebound(gamma),
-            on_bump_stop: law.stops.on_bump(gamma),
-            lifted_off: lifted,
-        };
+        out.set(
+            k,
+            StationState {
+                arm_angle_rad: gamma,
+                contact_force_n: c.static_load_n - f,
+                gas_gauge_pressure_pa: law.spring.gauge_pressure_pa(gamma).unwrap_or(0.0),
+                spring_torque_n_m: spring,
+                damper_power_w: law.damper.power_w(gamma, psid),
+                on_rebound_stop: law.stops.on_rebound(gamma),
+                on_bump_stop: law.stops.on_bump(gamma),
+                lifted_off: lifted,
+            },
+        );
     }
     let u = lu_solve(a, rhs);
     qdd.copy_from_slice(&u);
