@@ -75,15 +75,14 @@ pub fn write(
     let seg = 4096.min((c.t_s.len() - start) / 4).max(64);
     let psd_bounce = trackride_comfort::spectrum::welch(&c.bounce_acc_m_s2[start..], fs_hz, seg)?;
     let psd_driver = trackride_comfort::spectrum::welch(&c.driver_acc_m_s2[start..], fs_hz, seg)?;
+    // the FDP chart needs a record long enough to resolve the 1 Hz band (about 4.4 s)
     let bands = trackride_comfort::spectrum::third_octave_bands(
         &c.driver_acc_m_s2[start..],
         fs_hz,
         1.0,
         80.0f64.min(fs_hz / 2.5),
-    )?;
-    let verdict = trackride_comfort::fdp::exposure(&bands);
-    let fc: Vec<f64> = bands.iter().map(|b| b.fc_hz).collect();
-    let rms: Vec<f64> = bands.iter().map(|b| b.rms).collect();
+    )
+    .ok();
     for ext in ["png", "svg"] {
         let p = dir.join(format!("displacement.{ext}"));
         trackride_plot::time_history(
@@ -136,6 +135,10 @@ pub fn write(
             ],
         )?;
         files.push(p);
+        let Some(bands) = &bands else { continue };
+        let verdict = trackride_comfort::fdp::exposure(bands);
+        let fc: Vec<f64> = bands.iter().map(|b| b.fc_hz).collect();
+        let rms: Vec<f64> = bands.iter().map(|b| b.rms).collect();
         let p = dir.join(format!("fdp.{ext}"));
         trackride_plot::fdp_chart(
             &p,

@@ -190,6 +190,19 @@ pub fn solve(v: &Vehicle) -> Result<StaticSolution, StaticError> {
     }
     let mut pose = [0.5 * (z_lo + z_hi), 0.0, 0.0];
     let (mut r, mut gammas) = hull_residuals(v, pose)?;
+    // a CG outside the wheelbase has no equilibrium: the vehicle would tip
+    let wheel_x = v
+        .stations
+        .iter()
+        .zip(&gammas)
+        .map(|(s, g)| s.pivot_from_rear_m - s.arm_length_m * g.sin());
+    let (rear, front) = wheel_x.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    let cg = v.hull.cg_from_rear_m;
+    if !(rear < cg && cg < front) {
+        return Err(StaticError::Hull(format!(
+            "the CG (hull.cg_from_rear_m = {cg} m) is not between the rear and front wheel centres ({rear:.3} to {front:.3} m from the hull's rear end at rest): the vehicle would tip over"
+        )));
+    }
     let tol = 1e-13;
     let mut iterations = 0;
     while norm(&r, w) > tol {

@@ -77,11 +77,36 @@ pub struct ModalAnalysis {
 }
 
 /// Eigenvalues of a real square matrix.
+///
+/// The QR iteration of `try_schur` deflates a subdiagonal entry below `eps` times its
+/// diagonal neighbours and has no exceptional shifts. On an undamped system with identical
+/// stations (repeated eigenvalues) rounding can keep the entries just above 1e-14 of their
+/// neighbours, or the iteration can cycle. So the tolerance is relaxed in steps to 1e-10
+/// (still far below the 1e-6 of the finite-difference Jacobian), and at each step the same
+/// eigenvalues are also sought in an orthogonally similar matrix Qᵀ m Q (Q from the QR
+/// factors of a fixed pseudo-random matrix: deterministic), which breaks the symmetry a
+/// cycle needs.
 fn eigenvalues(m: &DMatrix<f64>) -> Result<Vec<C64>, LinearError> {
-    let schur = m.clone().try_schur(1e-14, 10_000).ok_or_else(|| {
-        LinearError::LinearAlgebra("the Schur decomposition did not converge".into())
-    })?;
-    Ok(schur.complex_eigenvalues().iter().copied().collect())
+    let n = m.nrows();
+    let mut r = 0x9e37_79b9_7f4a_7c15u64;
+    let random = DMatrix::from_fn(n, n, |_, _| {
+        r ^= r << 13;
+        r ^= r >> 7;
+        r ^= r << 17;
+        (r >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    });
+    let q = random.qr().q();
+    let similar = q.transpose() * m * &q;
+    for eps in [1e-14, 1e-12, 1e-10] {
+        for a in [m, &similar] {
+            if let Some(schur) = a.clone().try_schur(eps, 10_000) {
+                return Ok(schur.complex_eigenvalues().iter().copied().collect());
+            }
+        }
+    }
+    Err(LinearError::LinearAlgebra(
+        "the Schur decomposition did not converge".into(),
+    ))
 }
 
 /// Eigenvector of `a` for eigenvalue `lambda` by shifted inverse iteration, kept orthogonal

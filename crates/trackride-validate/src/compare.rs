@@ -61,6 +61,10 @@ pub struct ModePair {
 pub struct Explanation {
     pub topic: &'static str,
     pub text: String,
+    /// The multibody mode frequency this source of difference predicts, Hz (where it
+    /// predicts one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub predicted_multibody_hz: Option<f64>,
 }
 
 /// What one formulation did on the road.
@@ -150,31 +154,29 @@ pub fn linear_comparison(v: &Vehicle) -> Result<LinearComparison, ValidateError>
     let damped = pairs(&pm.damped, &mm.damped);
     let mut explanations = Vec::new();
     let soft = preload_softening_n_m_per_rad(v, &mb);
-    let roll_inertia = v.hull.roll_inertia_kg_m2
-        + v.stations
-            .iter()
-            .map(|s| s.unsprung_mass_kg * s.lateral_offset_m * s.lateral_offset_m)
-            .sum::<f64>();
-    if let (Some(p), Some(m)) = (
-        find(&pm.undamped, "hull roll"),
-        find(&mm.undamped, "hull roll"),
-    ) {
-        let k_roll = (2.0 * PI * p.frequency_hz).powi(2) * roll_inertia;
-        let predicted = p.frequency_hz * (1.0 - soft / k_roll).max(0.0).sqrt();
-        explanations.push(Explanation {
-            topic: "roll",
-            text: format!(
-                "exact rotation adds the preload term -Σ(N_k - m g) h_k = -{:.3e} N m/rad to the roll stiffness \
-                 (wheel centres {:.2} m below the CG on average); against the paper's roll stiffness {:.3e} N m/rad \
-                 it predicts {:.3} Hz for the multibody roll mode, which has {:.3} Hz (paper {:.3} Hz)",
-                soft,
-                soft / (v.weight_n() - v.stations.iter().map(|s| s.unsprung_mass_kg).sum::<f64>() * v.gravity_m_s2),
-                k_roll,
-                predicted,
-                m.frequency_hz,
-                p.frequency_hz
-            ),
-        });
+    let unsprung = v.stations.iter().map(|s| s.unsprung_mass_kg).sum::<f64>();
+    let depth = soft / (v.weight_n() - unsprung * v.gravity_m_s2);
+    // each rotation's inertia with the wheels moving with the hull (the modal weights)
+    let inertia = ModalInertia::of_vehicle(v, &paper.model.static_arm_angles());
+    for (topic, label, inertia) in [
+        ("roll", "hull roll", inertia.weights[2]),
+        ("pitch", "hull pitch", inertia.weights[1]),
+    ] {
+        if let (Some(p), Some(m)) = (find(&pm.undamped, label), find(&mm.undamped, label)) {
+            let k = (2.0 * PI * p.frequency_hz).powi(2) * inertia;
+            let predicted = p.frequency_hz * (1.0 - soft / k).max(0.0).sqrt();
+            explanations.push(Explanation {
+                topic,
+                text: format!(
+                    "exact rotation adds the preload term -Σ(N_k - m g) h_k = -{soft:.3e} N m/rad to the {topic} stiffness \
+                     (wheel centres {depth:.2} m below the CG on average); against the paper's {topic} stiffness {k:.3e} N m/rad \
+                     it predicts {predicted:.3} Hz for the multibody {topic} mode, which has {:.3} Hz (paper {:.3} Hz)",
+                    m.frequency_hz,
+                    p.frequency_hz
+                ),
+                predicted_multibody_hz: Some(predicted),
+            });
+        }
     }
     let mst = mb.statics();
     let n = v.stations.len();
@@ -195,6 +197,7 @@ pub fn linear_comparison(v: &Vehicle) -> Result<LinearComparison, ValidateError>
             ratio,
             100.0 * (ratio - 1.0)
         ),
+        predicted_multibody_hz: None,
     });
     explanations.push(Explanation {
         topic: "statics",
@@ -208,6 +211,7 @@ pub fn linear_comparison(v: &Vehicle) -> Result<LinearComparison, ValidateError>
             mst.pitch_rad.to_degrees(),
             mst.roll_rad.to_degrees()
         ),
+        predicted_multibody_hz: None,
     });
     explanations.push(Explanation {
         topic: "arm inertia",
@@ -215,6 +219,7 @@ pub fn linear_comparison(v: &Vehicle) -> Result<LinearComparison, ValidateError>
                is the symmetric Lagrangian one (docs/MULTIBODY.md eq. 6), the paper's is not symmetric, but at \
                equilibrium both give the same linear inertia coupling, so inertia is not a source of the linear differences"
             .into(),
+        predicted_multibody_hz: None,
     });
     Ok(LinearComparison {
         paper_static_pose: [
@@ -373,6 +378,7 @@ pub fn compare(
                 paper.max_abs_pitch_rad.to_degrees(),
                 paper.max_abs_roll_rad.to_degrees()
             ),
+            predicted_multibody_hz: None,
         });
     }
     Ok(ValidationReport {

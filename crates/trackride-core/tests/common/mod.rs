@@ -99,3 +99,44 @@ pub fn rms_values(s: &Summary) -> [(&'static str, f64); 4] {
         ("bounce_rms_m", s.bounce_rms_m),
     ]
 }
+
+/// A torsion-bar vehicle with `n` stations per side spaced evenly fore and aft of the CG
+/// (front to rear), rotary dampers, the CG on the centre line: left/right symmetric. The bars'
+/// free angle puts the static arm angles near 65°.
+pub fn torsion_bar_vehicle(n: usize) -> VehicleSpec {
+    use trackride_core::vehicle::{DamperKind, PerStation, SpringKind};
+    let mut s = VehicleSpec::default();
+    let length = 0.8 * (n - 1) as f64;
+    let pivots: Vec<f64> = (0..n).map(|i| 0.5 + length - 0.8 * i as f64).collect();
+    s.hull.mass_kg = 3000.0 * n as f64;
+    s.hull.pitch_inertia_kg_m2 = 1.5e3 * (n * n) as f64;
+    s.hull.roll_inertia_kg_m2 = 2.0e3 * n as f64;
+    s.hull.cg_from_rear_m = 0.5 + length / 2.0 - 0.3 * 0.9;
+    s.hull.track_width_m = 2.2;
+    s.hull.cg_from_left_m = 1.1;
+    s.stations.count = Some(n);
+    s.stations.pivot_from_rear_m = PerStation::both_sides(pivots);
+    s.stations.pivot_below_cg_m = PerStation::uniform(0.45);
+    s.stations.arm_length_m = PerStation::uniform(0.3);
+    s.stations.unsprung_mass_kg = PerStation::uniform(120.0);
+    s.stations.pad_stiffness_n_per_m = PerStation::uniform(2.0e6);
+    s.stations.rebound_angle_deg = PerStation::uniform(45.0);
+    s.stations.bump_angle_deg = PerStation::uniform(95.0);
+    s.suspension.kind = PerStation::uniform(SpringKind::TorsionBar);
+    s.suspension.kinematics = None;
+    s.suspension.lever_arm_m = None;
+    s.suspension.piston_area_m2 = None;
+    s.suspension.gas_volume_l = None;
+    s.suspension.charging_pressure_bar = None;
+    s.suspension.n_static = None;
+    s.suspension.n_ride = None;
+    s.suspension.atmospheric_pressure_bar = None;
+    s.suspension.stop_stiffness_n_m_per_rad = PerStation::uniform(2.0e5);
+    s.suspension.bar_rate_n_m_per_rad = Some(PerStation::uniform(6.0e4));
+    s.suspension.bar_free_angle_deg = Some(PerStation::uniform(50.0));
+    s.damper.kind = PerStation::uniform(DamperKind::Rotary);
+    s.damper.coefficient_n_s_per_m = None;
+    s.damper.coefficient_n_m_s_per_rad = Some(PerStation::uniform(1500.0));
+    s.driver.x_m = 1.0;
+    s
+}
