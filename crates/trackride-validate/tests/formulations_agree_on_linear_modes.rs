@@ -133,7 +133,8 @@ fn m113_modes_agree_when_the_wheel_centres_are_at_cg_height() {
         .unwrap()
         .model
         .static_arm_angles();
-    let below: Vec<f64> = rho.iter().map(|r| -0.318 * r.cos()).collect();
+    let arm_m = 0.318; // the M113's arm length
+    let below: Vec<f64> = rho.iter().map(|r| -arm_m * r.cos()).collect();
     spec.stations.pivot_below_cg_m = PerStation::from_stations(&below);
     check_pairs(&spec.validate().unwrap(), false);
 }
