@@ -129,12 +129,14 @@ fn m113_modes_agree_and_roll_and_pitch_follow_the_preload_term() {
 fn m113_modes_agree_when_the_wheel_centres_are_at_cg_height() {
     let text = include_str!("../../../examples/m113-vehicle.toml");
     let mut spec: VehicleSpec = toml::from_str(text).unwrap();
-    let rho = Prepared::new(spec.validate().unwrap())
-        .unwrap()
-        .model
-        .static_arm_angles();
-    let arm_m = 0.318; // the M113's arm length
-    let below: Vec<f64> = rho.iter().map(|r| -arm_m * r.cos()).collect();
+    let v = spec.validate().unwrap();
+    let rho = Prepared::new(v.clone()).unwrap().model.static_arm_angles();
+    let below: Vec<f64> = v
+        .stations
+        .iter()
+        .zip(rho)
+        .map(|(s, r)| -s.arm_length_m * r.cos())
+        .collect();
     spec.stations.pivot_below_cg_m = PerStation::from_stations(&below);
     check_pairs(&spec.validate().unwrap(), false);
 }
