@@ -4,6 +4,7 @@
 //! from their continuous extension. The loop runs on fixed-size arrays, one build per station
 //! count (`eom::sizes`).
 
+use crate::control::{Actuation, Controller};
 use crate::eom::sizes::for_station_count;
 use crate::eom::{Excitation, GasExhausted, Model, StationRecords};
 use crate::error::SimulationError;
@@ -196,10 +197,13 @@ impl Formulation for Naive<'_> {
     }
 }
 
-/// A formulation on its road: the ODE system the integrators see, with `N` stations, `D`
-/// degrees of freedom and `S` states.
-struct Driven<'a, const N: usize, const D: usize, const S: usize> {
+/// A formulation on its road, with its controller if it has one: the ODE system the
+/// integrators see, with `N` stations, `D` degrees of freedom, `S` vehicle states and `T`
+/// states in all (the controller's after the vehicle's).
+struct Driven<'a, const N: usize, const D: usize, const S: usize, const T: usize> {
     model: &'a dyn Formulation,
+    controller: Option<&'a dyn Controller>,
+    actuation: Actuation,
     /// None: flat ground at the static contact level.
     road: Option<&'a Profile>,
     track: [Track; N],
@@ -210,12 +214,18 @@ struct Driven<'a, const N: usize, const D: usize, const S: usize> {
     stations: StationRecords,
 }
 
-impl<'a, const N: usize, const D: usize, const S: usize> Driven<'a, N, D, S> {
+impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<'a, N, D, S, T> {
     fn new(
         model: &'a dyn Formulation,
+        controller: Option<&'a dyn Controller>,
         road: Option<(&'a Profile, &WheelPath)>,
         speed_m_s: f64,
     ) -> Self {
+        assert_eq!(
+            T - S,
+            controller.map_or(0, |c| c.states()),
+            "the states of the controller"
+        );
         let (track, delay_m) = match road {
             Some((_, path)) => (
                 std::array::from_fn(|k| path.track[k]),
@@ -225,6 +235,8 @@ impl<'a, const N: usize, const D: usize, const S: usize> Driven<'a, N, D, S> {
         };
         Driven {
             model,
+            controller,
+            actuation: Actuation::passive(N),
             road: road.map(|(p, _)| p),
             track,
             delay_m,
@@ -244,14 +256,15 @@ impl<'a, const N: usize, const D: usize, const S: usize> Driven<'a, N, D, S> {
         }
     }
 
-    fn sample<'s>(&'s self, t: f64, y: &'s [f64; S]) -> Sample<'s> {
+    fn sample<'s>(&'s self, t: f64, y: &'s [f64; T]) -> Sample<'s> {
+        let vehicle = &y[..S];
         Sample {
             t_s: t,
             distance_m: self.speed_m_s * t,
-            state: y,
+            state: vehicle,
             accelerations: &self.qdd,
-            driver_acc_m_s2: self.model.driver_acceleration(y, &self.qdd),
-            driver_disp_m: self.model.driver_displacement(y),
+            driver_acc_m_s2: self.model.driver_acceleration(vehicle, &self.qdd),
+            driver_disp_m: self.model.driver_displacement(vehicle),
             stations: &self.stations,
             road_m: &self.heights,
         }
@@ -282,26 +295,30 @@ struct Exhausted {
     what: GasExhausted,
 }
 
-impl<const N: usize, const D: usize, const S: usize> OdeSystem<S> for Driven<'_, N, D, S> {
+impl<const N: usize, const D: usize, const S: usize, const T: usize> OdeSystem<T>
+    for Driven<'_, N, D, S, T>
+{
     type Error = Exhausted;
     #[inline(always)]
-    fn rhs(&mut self, t: f64, y: &[f64; S], dy: &mut [f64; S]) -> Result<(), Exhausted> {
+    fn rhs(&mut self, t: f64, y: &[f64; T], dy: &mut [f64; T]) -> Result<(), Exhausted> {
         self.road_at(t);
+        let (vehicle, own) = y.split_at(S);
+        let mut input = Excitation::road(&self.heights);
+        if let Some(c) = self.controller {
+            c.actuate(t, vehicle, own, &mut self.actuation, &mut dy[S..]);
+            input.actuation = Some(&self.actuation);
+        }
         self.model
-            .accelerations(
-                y,
-                &Excitation::road(&self.heights),
-                &mut self.qdd,
-                &mut self.stations,
-            )
+            .accelerations(vehicle, &input, &mut self.qdd, &mut self.stations)
             .map_err(|what| Exhausted { t, what })?;
-        dy[..D].copy_from_slice(&y[D..]);
-        dy[D..].copy_from_slice(&self.qdd);
+        dy[..D].copy_from_slice(&y[D..S]);
+        dy[D..S].copy_from_slice(&self.qdd);
         Ok(())
     }
-    /// Three bits per station: lifted off, on the rebound stop, on the bump stop.
+    /// Three bits per station (lifted off, on the rebound stop, on the bump stop) and the
+    /// controller's switches above them.
     fn regime(&self) -> u128 {
-        self.stations.regime()
+        self.stations.regime() | (self.actuation.switches as u128) << 72
     }
 }
 
@@ -355,6 +372,20 @@ pub fn run_formulation(
     p: &RunParameters,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
+    run_controlled(model, None, path, profile, p, observer)
+}
+
+/// `run_formulation` with a controller in the loop (MODEL.md §10): its commands act at each
+/// evaluation and its own states are integrated with the vehicle's. A controller has no
+/// states, or one a station.
+pub fn run_controlled(
+    model: &dyn Formulation,
+    controller: Option<&dyn Controller>,
+    path: &WheelPath,
+    profile: &Profile,
+    p: &RunParameters,
+    observer: &mut dyn Observer,
+) -> Result<RunStats, SimulationError> {
     let needed_m = p.speed_m_s * p.duration_s;
     if profile.length_m() < needed_m {
         return Err(SimulationError::TerrainTooShort {
@@ -362,16 +393,25 @@ pub fn run_formulation(
             needed_m,
         });
     }
-    for_station_count!(model.layout().count(), |N, L, D, S| {
-        let mut sys = Driven::<N, D, S>::new(model, Some((profile, path)), p.speed_m_s);
-        drive(
-            &mut sys,
-            [0.0; S],
-            p.duration_s,
-            p.output_rate_hz,
-            p.integrator,
-            observer,
-        )
+    let states = controller.map_or(0, |c| c.states());
+    let n = model.layout().count();
+    assert!(
+        states == 0 || states == n,
+        "a controller has no states or one a station"
+    );
+    for_station_count!(n, |N, L, D, S, C| {
+        let road = Some((profile, path));
+        if states == 0 {
+            let mut sys = Driven::<N, D, S, S>::new(model, controller, road, p.speed_m_s);
+            drive(&mut sys, [0.0; S], p, observer)
+        } else {
+            let mut sys = Driven::<N, D, S, C>::new(model, controller, road, p.speed_m_s);
+            let mut y = [0.0; C];
+            controller
+                .expect("states come from a controller")
+                .initial_states(&mut y[S..]);
+            drive(&mut sys, y, p, observer)
+        }
     })
 }
 
@@ -396,22 +436,27 @@ pub fn free_motion(
     integrator: IntegratorChoice,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
-    for_station_count!(model.layout().count(), |N, L, D, S| {
-        let mut sys = Driven::<N, D, S>::new(model, None, 0.0);
+    for_station_count!(model.layout().count(), |N, L, D, S, C| {
+        let mut sys = Driven::<N, D, S, S>::new(model, None, None, 0.0);
         let y: [f64; S] = y0.try_into().expect("the state holds 2 (3 + 2n) values");
-        drive(&mut sys, y, duration_s, rate_hz, integrator, observer)
+        let p = RunParameters {
+            speed_m_s: 0.0,
+            duration_s,
+            output_rate_hz: rate_hz,
+            integrator,
+        };
+        drive(&mut sys, y, &p, observer)
     })
 }
 
-fn drive<const N: usize, const D: usize, const S: usize>(
-    sys: &mut Driven<'_, N, D, S>,
-    mut y: [f64; S],
-    duration_s: f64,
-    rate_hz: f64,
-    integrator: IntegratorChoice,
+fn drive<const N: usize, const D: usize, const S: usize, const T: usize>(
+    sys: &mut Driven<'_, N, D, S, T>,
+    mut y: [f64; T],
+    p: &RunParameters,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
-    let mut dy = [0.0; S];
+    let (duration_s, rate_hz, integrator) = (p.duration_s, p.output_rate_hz, p.integrator);
+    let mut dy = [0.0; T];
     sys.rhs(0.0, &y, &mut dy)
         .map_err(|e| sys.error(IntegrationError::System(e)))?;
     observer.observe(&sys.sample(0.0, &y));
@@ -444,11 +489,11 @@ fn drive<const N: usize, const D: usize, const S: usize>(
     })
 }
 
-fn march<I: Integrator<S>, const N: usize, const D: usize, const S: usize>(
+fn march<I: Integrator<T>, const N: usize, const D: usize, const S: usize, const T: usize>(
     mut int: I,
-    sys: &mut Driven<N, D, S>,
-    y: &mut [f64; S],
-    dy: &mut [f64; S],
+    sys: &mut Driven<N, D, S, T>,
+    y: &mut [f64; T],
+    dy: &mut [f64; T],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
@@ -463,11 +508,11 @@ fn march<I: Integrator<S>, const N: usize, const D: usize, const S: usize>(
 
 /// `march_dense` in the AVX2 build where the CPU has it: the integrator's sums over the
 /// states run 4 wide instead of 2. No FMA, so the results are bit-identical either way.
-fn march_dense_best<P: Pair, const N: usize, const D: usize, const S: usize>(
-    int: Adaptive<P, S>,
-    sys: &mut Driven<N, D, S>,
-    y: [f64; S],
-    dy: [f64; S],
+fn march_dense_best<P: Pair, const N: usize, const D: usize, const S: usize, const T: usize>(
+    int: Adaptive<P, T>,
+    sys: &mut Driven<N, D, S, T>,
+    y: [f64; T],
+    dy: [f64; T],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
@@ -482,11 +527,17 @@ fn march_dense_best<P: Pair, const N: usize, const D: usize, const S: usize>(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn march_dense_avx2<P: Pair, const N: usize, const D: usize, const S: usize>(
-    int: Adaptive<P, S>,
-    sys: &mut Driven<N, D, S>,
-    y: [f64; S],
-    dy: [f64; S],
+unsafe fn march_dense_avx2<
+    P: Pair,
+    const N: usize,
+    const D: usize,
+    const S: usize,
+    const T: usize,
+>(
+    int: Adaptive<P, T>,
+    sys: &mut Driven<N, D, S, T>,
+    y: [f64; T],
+    dy: [f64; T],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
@@ -499,17 +550,17 @@ unsafe fn march_dense_avx2<P: Pair, const N: usize, const D: usize, const S: usi
 /// sample that does not fall on a step end), so every output is the model's exact response to
 /// the interpolated state.
 #[inline(always)]
-fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize>(
-    mut int: Adaptive<P, S>,
-    sys: &mut Driven<N, D, S>,
-    mut y: [f64; S],
-    mut dy: [f64; S],
+fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T: usize>(
+    mut int: Adaptive<P, T>,
+    sys: &mut Driven<N, D, S, T>,
+    mut y: [f64; T],
+    mut dy: [f64; T],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
     let t_stop = output_time_s(n_out, rate_hz);
-    let (mut y_out, mut dy_out) = ([0.0; S], [0.0; S]);
+    let (mut y_out, mut dy_out) = ([0.0; T], [0.0; T]);
     let mut sample_evaluations = 0;
     let mut t = 0.0;
     let mut next = 1;
@@ -583,7 +634,8 @@ mod tests {
         const D: usize = 17;
         const S: usize = 34;
         let run = |portable: bool| {
-            let mut sys = Driven::<N, D, S>::new(&p.model, Some((&profile, &p.path)), 10.0);
+            let mut sys =
+                Driven::<N, D, S, S>::new(&p.model, None, Some((&profile, &p.path)), 10.0);
             let (y, mut dy) = ([0.0; S], [0.0; S]);
             sys.rhs(0.0, &y, &mut dy).map_err(|_| ()).unwrap();
             let int = Adaptive::<P, S>::new(AdaptiveParameters {

@@ -15,6 +15,10 @@ fn every_plausible_range_is_in_the_vehicle_docs() {
         .lines()
         .filter(|l| l.starts_with("| `") && (l.contains("| [") || l.contains("| (")))
         .count();
-    assert_eq!(rows, LIMITS.len(), "docs/VEHICLE.md lists ranges the code does not have");
+    assert_eq!(
+        rows,
+        LIMITS.len(),
+        "docs/VEHICLE.md lists ranges the code does not have"
+    );
     assert_eq!(number(2.0e5), "200000");
 }

@@ -261,12 +261,19 @@ impl MultibodyModel {
                 ),
             };
             let mut torque = -spring;
-            let damper = if self.options.damping {
-                s.damper.torque_n_m(gamma, gamma_dot)
-            } else {
-                0.0
+            // the passive damper, or a semi-active one in its place (MODEL.md §10)
+            let control = input.actuation;
+            let lever = s.geometry.arm_m * gamma.sin();
+            let damper = match (self.options.damping, control.and_then(|a| a.damping(k))) {
+                (_, Some(c_vert)) => c_vert * lever * lever * gamma_dot,
+                (true, None) => s.damper.torque_n_m(gamma, gamma_dot),
+                (false, None) => 0.0,
             };
             torque -= damper;
+            // an active force, up on the hull and down on the wheel along the hull's vertical:
+            // internal to the vehicle, it acts on the arm alone, -F_a L sin γ (dw·e_z = L sin γ)
+            let actuator_n = control.map_or(0.0, |a| a.force(k));
+            torque -= actuator_n * dw.z;
             let (on_rebound, on_bump) = if self.options.stops {
                 torque += s.stops.torque_n_m(gamma);
                 (s.stops.on_rebound(gamma), s.stops.on_bump(gamma))
@@ -291,6 +298,9 @@ impl MultibodyModel {
                     gas_gauge_pressure_pa: gauge.unwrap_or(0.0),
                     spring_torque_n_m: spring,
                     damper_power_w: damper * gamma_dot,
+                    applied_damping_n_s_per_m: control.and_then(|a| a.damping(k)).unwrap_or(0.0),
+                    actuator_force_n: actuator_n,
+                    actuator_power_w: -actuator_n * dw.z * gamma_dot,
                     on_rebound_stop: on_rebound,
                     on_bump_stop: on_bump,
                     lifted_off: lifted,

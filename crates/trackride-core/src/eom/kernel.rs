@@ -9,7 +9,8 @@
 use super::fast_math;
 use super::lanes::per_lane;
 use super::records::{StationRecords, contact_word};
-use super::{GasExhausted, Model};
+use super::{Excitation, GasExhausted, Model};
+use crate::control::Actuation;
 
 /// Indices of `Model::station_rows`' results.
 mod row {
@@ -32,10 +33,14 @@ mod row {
 mod unit {
     /// The spring unit's torque resisting bump, N m.
     pub const SPRING: usize = 0;
-    /// The damper's torque resisting the arm's motion, N m.
+    /// The damper's torque resisting the arm's motion, with an active actuator's F_a L sin γ,
+    /// N m: what the arm equation carries.
     pub const DAMPER: usize = 1;
     /// Gas pressure above atmospheric, Pa (0 without gas).
     pub const GAUGE: usize = 2;
+    /// The power the damper dissipates, W.
+    pub const DAMPER_POWER: usize = 3;
+    pub const LEN: usize = 4;
 }
 
 /// Hull coordinates the station terms need: bounce, pitch, roll and pitch rate.
@@ -66,8 +71,8 @@ struct Lanes<'a, const L: usize> {
     cos_g: &'a [f64; L],
     psid: &'a [f64; L],
     road: &'a [f64; L],
-    /// [spring torque, damper torque, gauge pressure] (`unit`).
-    units: &'a [[f64; L]; 3],
+    /// Spring and damper torques, gauge pressure, damper power (`unit`).
+    units: &'a [[f64; L]; unit::LEN],
 }
 
 /// (ψ, ψ̇, road height) of lane `k`: the station's, or at rest for a dummy lane.
@@ -94,7 +99,7 @@ impl Model {
         &self,
         y: &[f64; S],
         road_m: &[f64; N],
-        a_x: f64,
+        input: &Excitation,
         qdd: &mut [f64; D],
         out: &mut StationRecords,
     ) -> Result<(), GasExhausted> {
@@ -129,7 +134,8 @@ impl Model {
             let [arm_r] = per_lane!(L, |k| [c.gas_unit(k, angles[0][k], sin_g[k], cos_g[k]).0]);
             [arm_r, [0.0; L]]
         };
-        let units = self.unit_terms::<L>(&angles[0], &sin_g, &angles[3], &arm_r, &p);
+        let units =
+            self.unit_terms::<L>(&angles[0], &sin_g, &angles[3], &arm_r, &p, input.actuation);
         let lanes = Lanes {
             gamma: &angles[0],
             sin_g: &sin_g,
@@ -144,9 +150,9 @@ impl Model {
         // (the test comes after the station passes: earlier, it keeps them from overlapping
         // the elementary functions' long latencies)
         if unusual {
-            return self.evaluate_exact_fallbacks::<N, D, S>(y, road_m, a_x, qdd, out);
+            return self.evaluate_exact_fallbacks::<N, D, S>(y, road_m, input, qdd, out);
         }
-        self.finish::<L, N, D>(&lanes, &rows, &schur, a_x, qdd, out);
+        self.finish::<L, N, D>(&lanes, &rows, &schur, input, qdd, out);
         Ok(())
     }
 
@@ -159,7 +165,7 @@ impl Model {
         &self,
         y: &[f64; S],
         road_m: &[f64; N],
-        a_x: f64,
+        input: &Excitation,
         qdd: &mut [f64; D],
         out: &mut StationRecords,
     ) -> Result<(), GasExhausted> {
@@ -197,7 +203,7 @@ impl Model {
                 [c.gas_pressure_pa[k] * ratio.powf(n)]
             }
         });
-        let units = self.unit_terms::<N>(&gamma, &sin_g, &psid, &arm_r, &p);
+        let units = self.unit_terms::<N>(&gamma, &sin_g, &psid, &arm_r, &p, input.actuation);
         let lanes = Lanes {
             gamma: &gamma,
             sin_g: &sin_g,
@@ -209,14 +215,16 @@ impl Model {
         let hull = HullState::new::<D, S>(y);
         let rows = per_lane!(N, |k| self.station_rows(&lanes, hull, k));
         let schur = per_lane!(N, |k| self.schur_terms(&rows, k));
-        self.finish::<N, N, D>(&lanes, &rows, &schur, a_x, qdd, out);
+        self.finish::<N, N, D>(&lanes, &rows, &schur, input, qdd, out);
         Ok(())
     }
 
-    /// The spring and damper torques and the gauge pressure of every lane (`unit::*`), from
-    /// the piston lines' moment arms r and the gas pressures p: gas torque (p - P_atm) A r
-    /// (MODEL.md §3) plus the bar's k_tb (γ - γ_free) (§9); damper c r_d² ψ̇ with the bump or
-    /// rebound coefficient, r_d the piston line's moment arm (piston damper) or 1 (rotary).
+    /// The spring and damper torques, the gauge pressure and the damper power of every lane
+    /// (`unit::*`), from the piston lines' moment arms r and the gas pressures p: gas torque
+    /// (p - P_atm) A r (MODEL.md §3) plus the bar's k_tb (γ - γ_free) (§9); damper c r_d² ψ̇
+    /// with the bump or rebound coefficient, r_d the piston line's moment arm (piston damper)
+    /// or 1 (rotary), or a semi-active damper's c_vert (L sin γ)² ψ̇ in its place; an active
+    /// actuator's F_a L sin γ on top (§10).
     #[inline(always)]
     fn unit_terms<const L: usize>(
         &self,
@@ -225,7 +233,8 @@ impl Model {
         psid: &[f64; L],
         arm_r: &[f64; L],
         p: &[f64; L],
-    ) -> [[f64; L]; 3] {
+        control: Option<&Actuation>,
+    ) -> [[f64; L]; unit::LEN] {
         let c = &self.table;
         let [gas, gauge] = per_lane!(L, |k| {
             let gauge = p[k] - c.p_atm_pa[k];
@@ -260,7 +269,33 @@ impl Model {
                 [c_d * damper_arm[k] * damper_arm[k] * psid[k]]
             })
         };
-        [spring, damper, gauge]
+        let Some(a) = control else {
+            let [power] = per_lane!(L, |k| [damper[k] * psid[k]]);
+            return [spring, damper, gauge, power];
+        };
+        // (every lane reads the commands: those past the stations are never set, so passive)
+        let damper = if a.has_semi_active() {
+            per_lane!(L, |k| {
+                let s = c.arm_m[k] * sin_g[k];
+                let c_vert = a.damping_n_s_per_m[k];
+                [if a.semi_active[k] {
+                    c_vert * s * s * psid[k]
+                } else {
+                    damper[k]
+                }]
+            })[0]
+        } else {
+            damper
+        };
+        let [power] = per_lane!(L, |k| [damper[k] * psid[k]]);
+        let total = if a.has_force() {
+            per_lane!(L, |k| [
+                a.force_n[k].mul_add(c.arm_m[k] * sin_g[k], damper[k])
+            ])[0]
+        } else {
+            damper
+        };
+        [spring, total, gauge, power]
     }
 
     /// Lane `k`'s arm row and hull-row coefficients and contact results, indexed by `row::*`.
@@ -355,7 +390,7 @@ impl Model {
         l: &Lanes<L>,
         rows: &[[f64; L]; row::LEN],
         schur: &[[f64; L]; 12],
-        a_x: f64,
+        input: &Excitation,
         qdd: &mut [f64; D],
         out: &mut StationRecords,
     ) {
@@ -363,9 +398,18 @@ impl Model {
         out.contact_force_n[..N].copy_from_slice(&rows[row::CONTACT][..N]);
         out.gas_gauge_pressure_pa[..N].copy_from_slice(&l.units[unit::GAUGE][..N]);
         out.spring_torque_n_m[..N].copy_from_slice(&l.units[unit::SPRING][..N]);
+        out.damper_power_w[..N].copy_from_slice(&l.units[unit::DAMPER_POWER][..N]);
         for k in 0..N {
-            out.damper_power_w[k] = l.units[unit::DAMPER][k] * l.psid[k];
             out.contacts[k] = rows[row::CONTACTS][k].to_bits();
+        }
+        if let Some(a) = input.actuation {
+            for k in 0..N {
+                let s = self.table.arm_m[k] * l.sin_g[k];
+                out.applied_damping_n_s_per_m[k] = a.damping(k).unwrap_or(0.0);
+                out.actuator_force_n[k] = a.force_n[k];
+                // F_a (v_s - v_w) with v_w - v_s = S ψ̇
+                out.actuator_power_w[k] = -(a.force_n[k] * s) * l.psid[k];
+            }
         }
         // Schur complement of the arm block: a u = r, u = [Ẍ, θ̈, ϕ̈]. Twelve running sums
         // side by side: each is the station-order sum of `Iterator::sum` (whose -0.0 start
@@ -389,7 +433,7 @@ impl Model {
             r[i] = sum[4 * i + 3];
         }
         // pitch: + M_tot h_cg a_x on the left side (exactly r when a_x = 0)
-        r[1] = (-self.pitch_load_kg_m).mul_add(a_x, r[1]);
+        r[1] = (-self.pitch_load_kg_m).mul_add(input.longitudinal_acc_m_s2, r[1]);
         let u = super::solve3(&a, &r);
         qdd[..3].copy_from_slice(&u);
         let [arm] = per_lane!(L, |k| {

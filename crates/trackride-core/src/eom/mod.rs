@@ -22,6 +22,7 @@ mod table;
 
 pub use records::{Contacts, StationRecords, StationState};
 
+use crate::control::Actuation;
 use crate::statics::StaticSolution;
 use crate::suspension::{Damper, RideSpring, SpringLaw, Stops};
 use crate::vehicle::{Layout, Vehicle};
@@ -35,14 +36,17 @@ pub struct Excitation<'a> {
     pub road_m: &'a [f64],
     /// a_x: the vehicle's forward acceleration, m/s² (MODEL.md §11; 0 at constant speed).
     pub longitudinal_acc_m_s2: f64,
+    /// A controller's commands (MODEL.md §10); None: the passive vehicle.
+    pub actuation: Option<&'a Actuation>,
 }
 
 impl<'a> Excitation<'a> {
-    /// At constant speed over `road_m`.
+    /// At constant speed over `road_m`, passive.
     pub fn road(road_m: &'a [f64]) -> Self {
         Excitation {
             road_m,
             longitudinal_acc_m_s2: 0.0,
+            actuation: None,
         }
     }
 }
@@ -188,7 +192,7 @@ impl Model {
 
 /// The build of the evaluation for `n` stations and the instruction set `simd`.
 fn evaluation(simd: Simd, n: usize) -> Evaluation {
-    for_station_count!(n, |N, L, D, S| match simd {
+    for_station_count!(n, |N, L, D, S, C| match simd {
         Simd::Portable => portable::<N, D, S>,
         #[cfg(target_arch = "x86_64")]
         Simd::Avx2 => avx2::<L, N, D, S>,
@@ -227,7 +231,7 @@ fn portable<const N: usize, const D: usize, const S: usize>(
     out: &mut StationRecords,
 ) -> Result<(), GasExhausted> {
     let (y, road, qdd) = arrays::<N, D, S>(y, input, qdd, out);
-    m.evaluate::<N, N, D, S>(y, road, input.longitudinal_acc_m_s2, qdd, out)
+    m.evaluate::<N, N, D, S>(y, road, input, qdd, out)
 }
 
 /// The evaluation compiled for 4-wide vectors with the FMA instructions, over whole vectors
@@ -247,16 +251,16 @@ fn avx2<const L: usize, const N: usize, const D: usize, const S: usize>(
         m: &Model,
         y: &[f64; S],
         road: &[f64; N],
-        a_x: f64,
+        input: &Excitation,
         qdd: &mut [f64; D],
         out: &mut StationRecords,
     ) -> Result<(), GasExhausted> {
-        m.evaluate::<L, N, D, S>(y, road, a_x, qdd, out)
+        m.evaluate::<L, N, D, S>(y, road, input, qdd, out)
     }
     let (y, road, qdd) = arrays::<N, D, S>(y, input, qdd, out);
     // SAFETY: `evaluation` names this build only when the CPU reports AVX2 and FMA
     // (`Simd::detect`, or a test that runs only the builds the CPU has).
-    unsafe { build::<L, N, D, S>(m, y, road, input.longitudinal_acc_m_s2, qdd, out) }
+    unsafe { build::<L, N, D, S>(m, y, road, input, qdd, out) }
 }
 
 /// The evaluation compiled for 8-wide vectors; bit-identical to the other builds (the
@@ -274,15 +278,15 @@ fn avx512<const L: usize, const N: usize, const D: usize, const S: usize>(
         m: &Model,
         y: &[f64; S],
         road: &[f64; N],
-        a_x: f64,
+        input: &Excitation,
         qdd: &mut [f64; D],
         out: &mut StationRecords,
     ) -> Result<(), GasExhausted> {
-        m.evaluate::<L, N, D, S>(y, road, a_x, qdd, out)
+        m.evaluate::<L, N, D, S>(y, road, input, qdd, out)
     }
     let (y, road, qdd) = arrays::<N, D, S>(y, input, qdd, out);
     // SAFETY: as `avx2`, for AVX-512.
-    unsafe { build::<L, N, D, S>(m, y, road, input.longitudinal_acc_m_s2, qdd, out) }
+    unsafe { build::<L, N, D, S>(m, y, road, input, qdd, out) }
 }
 
 /// Which build of the evaluation the CPU can run (the fastest it has).

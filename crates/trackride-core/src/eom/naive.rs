@@ -45,8 +45,17 @@ pub fn accelerations(
             station: k,
             arm_angle_rad: gamma,
         })?;
-        let damper = law.damper.torque_n_m(gamma, psid);
-        let q_k = spring - c.static_net_load_n * s + damper - law.stops.torque_n_m(gamma) + f * s;
+        // the passive damper, or a semi-active one in its place, and an active force
+        // (MODEL.md §10)
+        let control = input.actuation;
+        let damper = match control.and_then(|a| a.damping(k)) {
+            Some(c_vert) => c_vert * s * s * psid,
+            None => law.damper.torque_n_m(gamma, psid),
+        };
+        let force = control.map_or(0.0, |a| a.force(k));
+        let q_k = spring - c.static_net_load_n * s + damper + force * s
+            - law.stops.torque_n_m(gamma)
+            + f * s;
         let j = 3 + k;
         // bounce: M Ẍ + Σ (m a_k + F_k) = 0
         a[0][0] += m;
@@ -79,7 +88,10 @@ pub fn accelerations(
                 contact_force_n: c.static_load_n - f,
                 gas_gauge_pressure_pa: law.spring.gauge_pressure_pa(gamma).unwrap_or(0.0),
                 spring_torque_n_m: spring,
-                damper_power_w: law.damper.power_w(gamma, psid),
+                damper_power_w: damper * psid,
+                applied_damping_n_s_per_m: control.and_then(|a| a.damping(k)).unwrap_or(0.0),
+                actuator_force_n: force,
+                actuator_power_w: -force * s * psid,
                 on_rebound_stop: law.stops.on_rebound(gamma),
                 on_bump_stop: law.stops.on_bump(gamma),
                 lifted_off: lifted,

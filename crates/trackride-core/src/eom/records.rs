@@ -17,6 +17,13 @@ pub struct StationState {
     pub spring_torque_n_m: f64,
     /// Power the damper dissipates, W (≥ 0).
     pub damper_power_w: f64,
+    /// A semi-active damper's applied vertical-equivalent coefficient, N s/m (0: passive).
+    pub applied_damping_n_s_per_m: f64,
+    /// An active actuator's force, N, up on the hull (0: none).
+    pub actuator_force_n: f64,
+    /// The power the actuator delivers to the vehicle, F_a (v_s - v_w), W: positive when it
+    /// draws from its supply, negative when it absorbs.
+    pub actuator_power_w: f64,
     pub on_rebound_stop: bool,
     pub on_bump_stop: bool,
     pub lifted_off: bool,
@@ -48,6 +55,9 @@ pub struct StationRecords {
     pub(crate) gas_gauge_pressure_pa: [f64; MAX_STATIONS],
     pub(crate) spring_torque_n_m: [f64; MAX_STATIONS],
     pub(crate) damper_power_w: [f64; MAX_STATIONS],
+    pub(crate) applied_damping_n_s_per_m: [f64; MAX_STATIONS],
+    pub(crate) actuator_force_n: [f64; MAX_STATIONS],
+    pub(crate) actuator_power_w: [f64; MAX_STATIONS],
     /// `REBOUND | BUMP | LIFTED` bits.
     pub(crate) contacts: [u64; MAX_STATIONS],
 }
@@ -66,6 +76,9 @@ impl StationRecords {
             gas_gauge_pressure_pa: [0.0; MAX_STATIONS],
             spring_torque_n_m: [0.0; MAX_STATIONS],
             damper_power_w: [0.0; MAX_STATIONS],
+            applied_damping_n_s_per_m: [0.0; MAX_STATIONS],
+            actuator_force_n: [0.0; MAX_STATIONS],
+            actuator_power_w: [0.0; MAX_STATIONS],
             contacts: [0; MAX_STATIONS],
         }
     }
@@ -88,6 +101,9 @@ impl StationRecords {
             gas_gauge_pressure_pa: self.gas_gauge_pressure_pa[k],
             spring_torque_n_m: self.spring_torque_n_m[k],
             damper_power_w: self.damper_power_w[k],
+            applied_damping_n_s_per_m: self.applied_damping_n_s_per_m[k],
+            actuator_force_n: self.actuator_force_n[k],
+            actuator_power_w: self.actuator_power_w[k],
             on_rebound_stop: c & REBOUND != 0,
             on_bump_stop: c & BUMP != 0,
             lifted_off: c & LIFTED != 0,
@@ -102,6 +118,9 @@ impl StationRecords {
         self.gas_gauge_pressure_pa[k] = s.gas_gauge_pressure_pa;
         self.spring_torque_n_m[k] = s.spring_torque_n_m;
         self.damper_power_w[k] = s.damper_power_w;
+        self.applied_damping_n_s_per_m[k] = s.applied_damping_n_s_per_m;
+        self.actuator_force_n[k] = s.actuator_force_n;
+        self.actuator_power_w[k] = s.actuator_power_w;
         self.contacts[k] = contact_word(s.on_rebound_stop, s.on_bump_stop, s.lifted_off);
     }
 
@@ -124,6 +143,15 @@ impl StationRecords {
     }
     pub fn damper_power_w(&self) -> &[f64] {
         &self.damper_power_w[..self.len]
+    }
+    pub fn applied_damping_n_s_per_m(&self) -> &[f64] {
+        &self.applied_damping_n_s_per_m[..self.len]
+    }
+    pub fn actuator_force_n(&self) -> &[f64] {
+        &self.actuator_force_n[..self.len]
+    }
+    pub fn actuator_power_w(&self) -> &[f64] {
+        &self.actuator_power_w[..self.len]
     }
 
     /// Each station's contacts, in station order.
@@ -169,6 +197,9 @@ mod tests {
             gas_gauge_pressure_pa: 3.0,
             spring_torque_n_m: 4.0,
             damper_power_w: 5.0,
+            applied_damping_n_s_per_m: 6.0,
+            actuator_force_n: 7.0,
+            actuator_power_w: 8.0,
             on_rebound_stop: false,
             on_bump_stop: true,
             lifted_off: true,

@@ -202,6 +202,9 @@ const SENTINEL: StationState = StationState {
     gas_gauge_pressure_pa: 11.0,
     spring_torque_n_m: 13.0,
     damper_power_w: -17.0,
+    applied_damping_n_s_per_m: 19.0,
+    actuator_force_n: 23.0,
+    actuator_power_w: 29.0,
     on_rebound_stop: true,
     on_bump_stop: false,
     lifted_off: true,
@@ -331,11 +334,11 @@ fn fast_path_matches_the_fallback_path() {
             let excitation = Excitation::road(road);
             let fast = evaluation(&m, |q, o| m.accelerations(y, &excitation, q, o));
             let exact = evaluation(&m, |q, o| {
-                for_station_count!(m.layout().count(), |N, L, D, S| {
+                for_station_count!(m.layout().count(), |N, L, D, S, C| {
                     m.evaluate_exact_fallbacks::<N, D, S>(
                         y.as_slice().try_into().unwrap(),
                         road.as_slice().try_into().unwrap(),
-                        0.0,
+                        &excitation,
                         q.try_into().unwrap(),
                         o,
                     )
@@ -418,6 +421,7 @@ fn braking_pitches_the_nose_down() {
     let braking = Excitation {
         road_m: &road,
         longitudinal_acc_m_s2: -3.0,
+        actuation: None,
     };
     let mut q1 = vec![0.0; 17];
     let mut o = StationRecords::new(14);
