@@ -76,7 +76,9 @@ pub fn scenario(path: &Path) -> Result<Loaded> {
     let (_, vehicle) = vehicle(&vehicle_path)
         .with_context(|| format!("in the vehicle named by {}", path.display()))?;
     let measured = match &scenario.terrain.roughness {
-        trackride_terrain::Roughness::Measured { file } => Some(measured_profile(&dir.join(file))?),
+        trackride_terrain::Roughness::Measured { file, .. } => {
+            Some(measured_profile(&dir.join(file))?)
+        }
         _ => None,
     };
     Ok(Loaded {

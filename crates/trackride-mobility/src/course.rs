@@ -142,6 +142,7 @@ impl MeasuredCourse {
         Terrain {
             roughness: Roughness::Measured {
                 file: PathBuf::from(&self.name),
+                resampled: false,
             },
             tracks: Tracks::Independent,
             spacing_m: self.profile.spacing_m(),

@@ -159,7 +159,9 @@ impl<'r> BaseInputs<'r> {
             .validate()
             .map_err(|e| case_err(format!("{}: {e}", vehicle_path.display())))?;
         let measured = match &scenario.terrain.roughness {
-            Roughness::Measured { file } => Some(self.measured_profile(&self.dir().join(file))?),
+            Roughness::Measured { file, .. } => {
+                Some(self.measured_profile(&self.dir().join(file))?)
+            }
             _ => None,
         };
         Ok(Materialised {

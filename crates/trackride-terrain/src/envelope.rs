@@ -74,45 +74,145 @@ pub fn disc(z: &[f64], spacing_m: f64, radius_m: f64) -> Vec<f64> {
         .collect()
 }
 
+/// Windows of at most this many cells are integrated sample by sample, as written
+/// (O(W/Δs) each); wider ones by a running sum, O(1) per sample whatever the width.
+const DIRECT_CELLS: i64 = 64;
+/// Widest half-window, in cells: a wider one (a window far longer than any road) is taken as
+/// this wide, which moves the average by less than `N / 2^51` of the profile's range.
+const MAX_HALF_CELLS: f64 = (1u64 << 51) as f64;
+
 /// Centred moving average `(1/W) ∫_{s-W/2}^{s+W/2} z̃(u) du` of the piecewise-linear profile z̃
 /// (constant past the ends), integrated exactly cell by cell so any window works at any
-/// spacing. It preserves Σ z for a profile that is zero near both ends. Cost O(N · W/Δs).
+/// spacing. It preserves Σ z for a profile that is zero near both ends. Cost O(N) whatever
+/// the window: the part of a window past the ends of the profile is summed in closed form.
 pub fn moving_average(z: &[f64], spacing_m: f64, window_m: f64) -> Vec<f64> {
     if !(spacing_m > 0.0 && window_m > 0.0 && window_m.is_finite()) || z.len() < 2 {
         return z.to_vec();
     }
     // Window ends relative to the centre sample as whole cells plus a fraction, so the
     // rounding does not grow with the distance along the road.
-    let half = 0.5 * window_m / spacing_m;
+    let half = (0.5 * window_m / spacing_m).min(MAX_HALF_CELLS);
     let (lo_cells, hi_cells) = (half.ceil(), half.floor());
     let (lo_frac, hi_frac) = (lo_cells - half, half - hi_cells);
-    let (lo_cells, hi_cells) = (lo_cells as isize, hi_cells as isize);
-    (0..z.len() as isize)
-        .map(|i| cell_integral(z, i - lo_cells, lo_frac, i + hi_cells, hi_frac) / (2.0 * half))
+    let window = Window {
+        lo_cells: lo_cells as i64,
+        lo_frac,
+        hi_cells: hi_cells as i64,
+        hi_frac,
+        width: 2.0 * half,
+    };
+    if window.lo_cells + window.hi_cells <= DIRECT_CELLS {
+        (0..z.len() as i64)
+            .map(|i| {
+                cell_integral(
+                    z,
+                    i - window.lo_cells,
+                    window.lo_frac,
+                    i + window.hi_cells,
+                    window.hi_frac,
+                ) / window.width
+            })
+            .collect()
+    } else {
+        running_average(z, &window)
+    }
+}
+
+/// The window around sample i, in index units: from `i - lo_cells + lo_frac` to
+/// `i + hi_cells + hi_frac`, `width` = their distance.
+struct Window {
+    lo_cells: i64,
+    lo_frac: f64,
+    hi_cells: i64,
+    hi_frac: f64,
+    width: f64,
+}
+
+/// The moving average from a running sum of the whole cells inside the window (cells
+/// `i - lo_cells + 1 ..= i + hi_cells - 1`), compensated so that N updates do not drift, plus
+/// the two partial cells at its ends.
+fn running_average(z: &[f64], w: &Window) -> Vec<f64> {
+    let mut inside = CompensatedSum::default();
+    cell_sum(z, 1 - w.lo_cells, w.hi_cells - 1, &mut inside);
+    (0..z.len() as i64)
+        .map(|i| {
+            let (ja, jb) = (i - w.lo_cells, i + w.hi_cells);
+            let total = cell_part(z, ja, w.lo_frac, 1.0)
+                + inside.value()
+                + cell_part(z, jb, 0.0, w.hi_frac);
+            // slide: cell jb becomes whole, cell ja + 1 leaves
+            inside.add(cell_part(z, jb, 0.0, 1.0));
+            inside.add(-cell_part(z, ja + 1, 0.0, 1.0));
+            total / w.width
+        })
         .collect()
+}
+
+/// Adds `∫ z̃` over the whole cells `a..=b` to `sum`: the cells before the first sample and
+/// past the last in closed form, the ones between one by one.
+fn cell_sum(z: &[f64], a: i64, b: i64, sum: &mut CompensatedSum) {
+    if b < a {
+        return;
+    }
+    let last = z.len() as i64 - 1;
+    let before = (b.min(-1) - a + 1).max(0);
+    let after = (b - a.max(last) + 1).max(0);
+    sum.add(before as f64 * z[0]);
+    for j in a.max(0)..=b.min(last - 1) {
+        sum.add(cell_part(z, j, 0.0, 1.0));
+    }
+    sum.add(after as f64 * z[last as usize]);
+}
+
+/// `∫ z̃ dx` over cell j (index units) from `f0` to `f1` (both in [0, 1]).
+fn cell_part(z: &[f64], j: i64, f0: f64, f1: f64) -> f64 {
+    let last = z.len() as i64 - 1;
+    if f1 <= f0 {
+        0.0
+    } else if j < 0 {
+        (f1 - f0) * z[0]
+    } else if j >= last {
+        (f1 - f0) * z[last as usize]
+    } else {
+        let j = j as usize;
+        (f1 - f0) * z[j] + 0.5 * (f1 * f1 - f0 * f0) * (z[j + 1] - z[j])
+    }
 }
 
 /// `∫ z̃ dx` in index units from `ja + fa` to `jb + fb` (fractions in [0, 1)), z̃ linear
 /// between samples and constant outside them.
-fn cell_integral(z: &[f64], ja: isize, fa: f64, jb: isize, fb: f64) -> f64 {
-    let last = z.len() as isize - 1;
+fn cell_integral(z: &[f64], ja: i64, fa: f64, jb: i64, fb: f64) -> f64 {
     let mut total = 0.0;
     for j in ja..=jb {
         let f0 = if j == ja { fa } else { 0.0 };
         let f1 = if j == jb { fb } else { 1.0 };
-        if f1 <= f0 {
-            continue;
-        }
-        total += if j < 0 {
-            (f1 - f0) * z[0]
-        } else if j >= last {
-            (f1 - f0) * z[last as usize]
-        } else {
-            let j = j as usize;
-            (f1 - f0) * z[j] + 0.5 * (f1 * f1 - f0 * f0) * (z[j + 1] - z[j])
-        };
+        total += cell_part(z, j, f0, f1);
     }
     total
+}
+
+/// Neumaier's compensated sum: the rounding of each addition is carried, so a long running
+/// sum stays within a few ulps of the exact one.
+#[derive(Default)]
+struct CompensatedSum {
+    sum: f64,
+    carry: f64,
+}
+
+impl CompensatedSum {
+    fn add(&mut self, x: f64) {
+        let t = self.sum + x;
+        self.carry += if self.sum.abs() >= x.abs() {
+            (self.sum - t) + x
+        } else {
+            (x - t) + self.sum
+        };
+        self.sum = t;
+    }
+
+    fn value(&self) -> f64 {
+        self.sum + self.carry
+    }
 }
 
 #[cfg(test)]
@@ -214,6 +314,69 @@ mod tests {
         for i in 50..350 {
             assert_relative_eq!(y[i], gain * wave[i], epsilon = 3e-3);
         }
+    }
+
+    /// A rough random-looking profile with a non-zero start and end.
+    fn rough(n: usize) -> Vec<f64> {
+        let mut r = 0x9e37_79b9_7f4a_7c15u64;
+        (0..n)
+            .map(|i| {
+                r ^= r << 13;
+                r ^= r >> 7;
+                r ^= r << 17;
+                0.3 + 0.2 * (i as f64 * 0.01).sin() + ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+            })
+            .collect()
+    }
+
+    /// The running sum takes over from the sample-by-sample integral above 64 cells: on both
+    /// sides of the switch, and for windows reaching past both ends, the two agree to
+    /// rounding (that of the direct sum over up to 8000 cells).
+    #[test]
+    fn running_sum_matches_the_direct_integral() {
+        let z = rough(3000);
+        for window_m in [3.1, 3.25, 3.3, 3.31, 5.0, 17.77, 160.0, 400.0] {
+            let half: f64 = 0.5 * window_m / 0.05;
+            let (lo, hi) = (half.ceil() as i64, half.floor() as i64);
+            let fast = moving_average(&z, 0.05, window_m);
+            let direct: Vec<f64> = (0..z.len() as i64)
+                .map(|i| {
+                    cell_integral(&z, i - lo, lo as f64 - half, i + hi, half - hi as f64)
+                        / (2.0 * half)
+                })
+                .collect();
+            let worst = fast
+                .iter()
+                .zip(&direct)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(worst < 1e-12, "window {window_m} m: {worst}");
+        }
+    }
+
+    /// A window of 10⁹ m (2·10¹⁰ cells) or 10³⁰⁰ m over a 200 m road: O(N) work, and the
+    /// average is the ends' mean weighted by how much of the window lies past each end.
+    #[test]
+    fn a_window_longer_than_the_road_costs_no_more_than_a_short_one() {
+        let z = rough(4001);
+        let (z0, zl) = (z[0], z[4000]);
+        for window_m in [1e9, 1e300] {
+            let y = moving_average(&z, 0.05, window_m);
+            assert_eq!(y.len(), z.len());
+            for v in [y[0], y[2000], y[4000]] {
+                assert!(
+                    (v - 0.5 * (z0 + zl)).abs() < 1e-6,
+                    "{v} vs {}",
+                    0.5 * (z0 + zl)
+                );
+            }
+        }
+        let e = Envelope::Disc {
+            radius_m: 0.35,
+            pitch_m: 1e300,
+        }
+        .apply(&z, 0.05);
+        assert!(e.iter().all(|v| v.is_finite()));
     }
 
     #[test]

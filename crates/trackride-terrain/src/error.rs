@@ -19,6 +19,19 @@ pub enum TerrainError {
         samples: f64,
         limit: usize,
     },
+    /// An obstacle starts past the end of the road built for the run: it would never be met.
+    #[error(
+        "obstacles[{index}].at_m: the obstacle at {at_m} m lies past the end of the course \
+         ({length_m} m of road for this run): move it nearer or run longer"
+    )]
+    ObstaclePastTheEnd {
+        index: usize,
+        at_m: f64,
+        length_m: f64,
+    },
+    /// Generating the road would take more work than allowed.
+    #[error("{what}")]
+    TooMuchWork { what: String },
     /// A field of the (possibly overridden) terrain description is out of range.
     #[error("terrain field `{field}`: {reason}")]
     InvalidParameter { field: &'static str, reason: String },

@@ -1,5 +1,10 @@
 //! Measured road profiles from CSV: a header with `distance_m,left_m,right_m` (any order, other
 //! columns ignored, `#` comment lines skipped), then one row per station along the road.
+//!
+//! A survey on a uniform step is kept as it is: its samples, linear between them (MODEL.md §6).
+//! One on irregular steps is sampled at its finest step, which holds every survey point
+//! exactly when the distances are whole multiples of that step (a uniform survey with rows
+//! missing) and is linear between the survey points otherwise. [`SurveyGrid`] says which.
 
 use crate::profile::Profile;
 use std::io::Read;
@@ -53,7 +58,9 @@ pub enum MeasuredErrorKind {
     #[error("a profile needs at least 2 data rows, found {rows}")]
     TooFewRows { rows: usize },
     #[error(
-        "resampling at the median step {step_m} m would need {samples} samples (limit {limit})"
+        "the survey's finest step is {step_m} m: sampling it there would need {samples} \
+         samples (limit {limit}); remove the near-duplicate rows, or resample the profile onto \
+         a grid (terrain spacing_m)"
     )]
     TooManySamples {
         step_m: f64,
@@ -83,10 +90,58 @@ impl MeasuredError {
     }
 }
 
-/// Reads a measured profile. Distances must be strictly increasing; they are shifted so the
-/// first row is s = 0. Rows on a uniform step (to 1e-9 relative) are taken as they are;
-/// otherwise both tracks are resampled linearly onto a grid at the median step.
+/// How a survey's rows became the profile's uniform grid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SurveyGrid {
+    /// Rows on a uniform step (to 1e-9 relative): taken as they are.
+    Uniform { step_m: f64 },
+    /// Irregular steps, sampled at the finest one; `exact` when every row lies on that grid.
+    Irregular {
+        min_step_m: f64,
+        max_step_m: f64,
+        exact: bool,
+    },
+}
+
+impl std::fmt::Display for SurveyGrid {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            SurveyGrid::Uniform { step_m } => write!(f, "surveyed at a uniform {step_m} m"),
+            SurveyGrid::Irregular {
+                min_step_m,
+                max_step_m,
+                exact,
+            } => write!(
+                f,
+                "surveyed at irregular steps of {min_step_m}-{max_step_m} m, sampled at the \
+                 finest, {}",
+                if exact {
+                    "every survey point on the grid"
+                } else {
+                    "linear between the survey points"
+                }
+            ),
+        }
+    }
+}
+
+/// A measured profile and how its grid came about.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Survey {
+    pub profile: Profile,
+    pub grid: SurveyGrid,
+}
+
+/// Reads a measured profile (see [`read_survey`]).
 pub fn read_csv<R: Read>(r: R) -> Result<Profile, MeasuredError> {
+    read_survey(r).map(|s| s.profile)
+}
+
+/// Reads a measured profile and says how its grid came about. Distances must be strictly
+/// increasing; they are shifted so the first row is s = 0. Rows on a uniform step (to 1e-9
+/// relative) are taken as they are; otherwise both tracks are sampled linearly at the finest
+/// step (module doc).
+pub fn read_survey<R: Read>(r: R) -> Result<Survey, MeasuredError> {
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
@@ -186,25 +241,37 @@ fn header_indices(header: &csv::StringRecord, line: u64) -> Result<[usize; 3], M
     Ok(index)
 }
 
-/// The profile on a uniform grid at the median step from the first distance.
+/// The profile on a uniform grid: the rows' own step when it is uniform, else the finest step
+/// from the first distance.
 fn uniform_profile(
     distance: &[f64],
     left: Vec<f64>,
     right: Vec<f64>,
-) -> Result<Profile, MeasuredErrorKind> {
+) -> Result<Survey, MeasuredErrorKind> {
+    let span_m = distance[distance.len() - 1] - distance[0];
     let mut steps: Vec<f64> = distance.windows(2).map(|w| w[1] - w[0]).collect();
     steps.sort_by(f64::total_cmp);
+    let (min_step_m, max_step_m) = (steps[0], steps[steps.len() - 1]);
     let mid = steps.len() / 2;
-    let step_m = if steps.len() % 2 == 1 {
+    let uniform_step = if steps.len() % 2 == 1 {
         steps[mid]
     } else {
         0.5 * (steps[mid - 1] + steps[mid])
     };
-    let uniform = steps.iter().all(|h| (h - step_m).abs() <= 1e-9 * step_m);
-    let (left, right) = if uniform {
-        (left, right)
+    let uniform = steps
+        .iter()
+        .all(|h| (h - uniform_step).abs() <= 1e-9 * uniform_step);
+    let (step_m, grid, left, right) = if uniform {
+        (
+            uniform_step,
+            SurveyGrid::Uniform {
+                step_m: uniform_step,
+            },
+            left,
+            right,
+        )
     } else {
-        let span_m = distance[distance.len() - 1] - distance[0];
+        let step_m = min_step_m;
         let samples = (span_m / step_m * (1.0 + 1e-12)).floor() + 1.0;
         if samples > MAX_SAMPLES as f64 {
             return Err(MeasuredErrorKind::TooManySamples {
@@ -213,11 +280,22 @@ fn uniform_profile(
                 limit: MAX_SAMPLES,
             });
         }
-        resample(distance, &left, &right, step_m, samples as usize)
+        let exact = distance.iter().all(|&d| {
+            let k = (d - distance[0]) / step_m;
+            (k - k.round()).abs() <= 1e-9 * k.max(1.0)
+        });
+        let (l, r) = resample(distance, &left, &right, step_m, samples as usize);
+        let grid = SurveyGrid::Irregular {
+            min_step_m,
+            max_step_m,
+            exact,
+        };
+        (step_m, grid, l, r)
     };
-    Profile::new(step_m, left, right).map_err(|e| MeasuredErrorKind::Read {
+    let profile = Profile::new(step_m, left, right).map_err(|e| MeasuredErrorKind::Read {
         message: e.to_string(),
-    })
+    })?;
+    Ok(Survey { profile, grid })
 }
 
 /// Linear interpolation of both tracks at `distance[0] + k · step_m`, k < samples.
@@ -270,14 +348,19 @@ mod tests {
     }
 
     #[test]
-    fn non_uniform_rows_are_resampled_at_the_median_step() {
-        // Steps 0.1, 0.1, 0.3, 0.1 → median 0.1; a linear road resamples exactly.
+    fn non_uniform_rows_are_sampled_at_the_finest_step() {
+        // Steps 0.1, 0.1, 0.3, 0.1 → finest 0.1; a linear road resamples exactly.
         let d = [0.0, 0.1, 0.2, 0.5, 0.6];
         let mut csv = String::from("distance_m,left_m,right_m\n");
         for x in d {
             csv += &format!("{x},{},{}\n", 2.0 * x, -x);
         }
-        let p = read_csv(csv.as_bytes()).unwrap();
+        let survey = read_survey(csv.as_bytes()).unwrap();
+        assert!(matches!(
+            survey.grid,
+            SurveyGrid::Irregular { exact: true, .. }
+        ));
+        let p = survey.profile;
         assert_relative_eq!(p.spacing_m(), 0.1, max_relative = 1e-12);
         assert_eq!(p.len(), 7);
         for (k, (&l, &r)) in p
@@ -290,6 +373,37 @@ mod tests {
             assert_relative_eq!(l, 2.0 * s, epsilon = 1e-12);
             assert_relative_eq!(r, -s, epsilon = 1e-12);
         }
+    }
+
+    /// A survey at 0.02 m with stretches at 0.05 m keeps its 0.02 m detail (the median step
+    /// would have been 0.05 m), and a point between grid nodes is said to be interpolated.
+    #[test]
+    fn an_irregular_survey_keeps_its_finest_detail() {
+        let mut d: Vec<f64> = (0..=100).map(|k| k as f64 * 0.02).collect();
+        d.extend((1..=150).map(|k| 2.0 + k as f64 * 0.05));
+        let z = |x: f64| (std::f64::consts::TAU * x / 0.08).sin() * 0.01;
+        let mut csv = String::from("distance_m,left_m,right_m\n");
+        for &x in &d {
+            csv += &format!("{x},{},{}\n", z(x), -z(x));
+        }
+        let s = read_survey(csv.as_bytes()).unwrap();
+        assert_relative_eq!(s.profile.spacing_m(), 0.02, max_relative = 1e-9);
+        for k in 0..=100 {
+            assert_relative_eq!(
+                s.profile.track(Track::Left)[k],
+                z(k as f64 * 0.02),
+                epsilon = 1e-12
+            );
+        }
+        let mut odd = String::from("distance_m,left_m,right_m\n0,0,0\n0.02,1,1\n0.05,0,0\n");
+        odd += "0.07,1,1\n";
+        let s = read_survey(odd.as_bytes()).unwrap();
+        assert!(matches!(s.grid, SurveyGrid::Irregular { exact: false, .. }));
+        assert!(
+            s.grid
+                .to_string()
+                .contains("linear between the survey points")
+        );
     }
 
     #[test]

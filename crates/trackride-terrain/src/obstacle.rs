@@ -6,6 +6,7 @@
 //! the profile grid; between samples the profile is linear, so a vertical face becomes a slope
 //! one grid cell long. Use a fine grid (0.01 m) for small obstacles.
 
+use crate::plausible::{self, Range};
 use crate::profile::Track;
 use std::f64::consts::PI;
 
@@ -72,28 +73,12 @@ fn bad(field: &'static str, reason: String) -> Result<(), ObstacleError> {
     Err(ObstacleError { field, reason })
 }
 
-fn finite(field: &'static str, v: f64) -> Result<(), ObstacleError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        bad(field, format!("must be finite (got {v})"))
-    }
-}
-
-fn non_negative(field: &'static str, v: f64) -> Result<(), ObstacleError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(())
-    } else {
-        bad(field, format!("must be non-negative and finite (got {v})"))
-    }
-}
-
-fn positive(field: &'static str, v: f64) -> Result<(), ObstacleError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        bad(field, format!("must be positive and finite (got {v})"))
-    }
+/// `v` within its plausible range (docs/RANGES.md), or the error naming the range.
+fn in_range(field: &'static str, range: Range, v: f64) -> Result<(), ObstacleError> {
+    range
+        .check(v)
+        .map(|_| ())
+        .map_err(|reason| ObstacleError { field, reason })
 }
 
 impl ObstacleShape {
@@ -114,10 +99,11 @@ impl ObstacleShape {
             return 0.0;
         }
         match *self {
+            // √(h² - (x - h)²) written as √(x (2h - x)): no cancellation of two squares,
+            // which made a tall half-round vanish and a low one lose digits near its feet
             ObstacleShape::HalfRound { height_m: h } => {
-                let u = x_m - h;
-                if u.abs() <= h {
-                    (h * h - u * u).max(0.0).sqrt()
+                if x_m <= 2.0 * h {
+                    (x_m * (2.0 * h - x_m)).max(0.0).sqrt()
                 } else {
                     0.0
                 }
@@ -160,26 +146,35 @@ impl ObstacleShape {
         }
     }
 
-    /// Checks every dimension (a half-round of height 0 is allowed: it is no obstacle).
+    /// Checks every dimension against its plausible range (a half-round of height 0 is
+    /// allowed: it is no obstacle).
     pub fn check(&self) -> Result<(), ObstacleError> {
         match *self {
-            ObstacleShape::HalfRound { height_m } => non_negative("height_m", height_m),
-            ObstacleShape::Step { height_m } => finite("height_m", height_m),
+            ObstacleShape::HalfRound { height_m } => {
+                in_range("height_m", plausible::HALF_ROUND_HEIGHT_M, height_m)
+            }
+            ObstacleShape::Step { height_m } => {
+                in_range("height_m", plausible::STEP_HEIGHT_M, height_m)
+            }
             ObstacleShape::Trench { depth_m, width_m } => {
-                non_negative("depth_m", depth_m)?;
-                positive("width_m", width_m)
+                in_range("depth_m", plausible::TRENCH_DEPTH_M, depth_m)?;
+                in_range("width_m", plausible::TRENCH_WIDTH_M, width_m)
             }
             ObstacleShape::Ramp { height_m, length_m } => {
-                finite("height_m", height_m)?;
-                positive("length_m", length_m)
+                in_range("height_m", plausible::RAMP_HEIGHT_M, height_m)?;
+                in_range("length_m", plausible::RAMP_LENGTH_M, length_m)
             }
             ObstacleShape::Washboard {
                 amplitude_m,
                 wavelength_m,
                 cycles,
             } => {
-                non_negative("amplitude_m", amplitude_m)?;
-                positive("wavelength_m", wavelength_m)?;
+                in_range("amplitude_m", plausible::WASHBOARD_AMPLITUDE_M, amplitude_m)?;
+                in_range(
+                    "wavelength_m",
+                    plausible::WASHBOARD_WAVELENGTH_M,
+                    wavelength_m,
+                )?;
                 if !(1..=MAX_WASHBOARD_CYCLES).contains(&cycles) {
                     return bad(
                         "cycles",
@@ -202,18 +197,31 @@ impl Obstacle {
         }
     }
 
-    /// Checks the position and the shape.
+    /// Checks the position (on the road: at or after its start) and the shape. Whether the
+    /// road reaches the obstacle is checked when it is built ([`crate::Terrain::build`]).
     pub fn check(&self) -> Result<(), ObstacleError> {
-        non_negative("at_m", self.at_m)?;
+        if !(self.at_m.is_finite() && self.at_m >= 0.0) {
+            return bad(
+                "at_m",
+                format!(
+                    "must be a distance along the road, ≥ 0 m, got {}",
+                    self.at_m
+                ),
+            );
+        }
         self.shape.check()
     }
 
-    /// Adds the obstacle to a track sampled at `s_j = j · spacing_m`.
+    /// Adds the obstacle to a track sampled at `s_j = j · spacing_m`, touching only the
+    /// samples from its leading edge on.
     pub fn add_to(&self, track: Track, z: &mut [f64], spacing_m: f64) {
         if !self.tracks.covers(track) {
             return;
         }
-        for (j, v) in z.iter_mut().enumerate() {
+        // the first sample at or past the leading edge, less one for rounding: the shape is
+        // 0 before its edge, so starting early changes nothing
+        let first = ((self.at_m / spacing_m).floor() as usize).saturating_sub(1);
+        for (j, v) in z.iter_mut().enumerate().skip(first) {
             *v += self.shape.height_m(j as f64 * spacing_m - self.at_m);
         }
     }
@@ -245,6 +253,24 @@ mod tests {
         assert_relative_eq!(at(shape, 10.2 + u), h * 0.5, epsilon = 1e-12);
         assert_relative_eq!(at(shape, 10.2 - u), h * 0.5, epsilon = 1e-12);
         assert_eq!(at(shape, 10.41), 0.0);
+    }
+
+    /// `√(h² - u²)` cancels near the feet and for tall half-rounds (h² and u² equal to all
+    /// their digits); the profile must keep `√(x (2h - x))` to rounding there too.
+    #[test]
+    fn half_round_keeps_its_digits_near_its_feet_and_when_tall() {
+        for (h, x) in [
+            (0.3f64, 1e-12f64),
+            (0.3, 0.6 - 1e-12),
+            (0.2, 1e-6),
+            (1e50, 1.0),
+            (1e50, 60.0),
+        ] {
+            let exact = (x * (2.0 * h - x)).sqrt();
+            let got = ObstacleShape::HalfRound { height_m: h }.height_m(x);
+            assert!(got > 0.0, "h = {h}, x = {x}: the half-round vanished");
+            assert_relative_eq!(got, exact, max_relative = 1e-14);
+        }
     }
 
     #[test]

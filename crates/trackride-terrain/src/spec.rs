@@ -4,6 +4,7 @@
 use crate::envelope::Envelope;
 use crate::iso8608::Iso8608Class;
 use crate::obstacle::{Obstacle, ObstacleShape, ObstacleTracks};
+use crate::plausible::{self, Range};
 use crate::shaping_filter;
 use crate::terrain::{Roughness, Terrain, Tracks};
 use serde::{Deserialize, Serialize};
@@ -103,6 +104,8 @@ pub struct TerrainSpec {
     pub coherence: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
+    /// Grid of a generated road; for a measured profile, a grid to resample it onto (absent:
+    /// the profile is used at its own resolution).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spacing_m: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -191,15 +194,9 @@ fn error(key: &str, reason: impl Into<String>) -> SpecError {
     }
 }
 
-fn positive(key: &str, value: f64) -> Result<f64, SpecError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(error(
-            key,
-            format!("must be positive and finite (got {value})"),
-        ))
-    }
+/// `value` if it lies in its plausible range (docs/RANGES.md), else the error with the range.
+fn in_range(key: &str, range: Range, value: f64) -> Result<f64, SpecError> {
+    range.check(value).map_err(|reason| error(key, reason))
 }
 
 /// Error for a key set under a kind it does not belong to.
@@ -265,21 +262,25 @@ impl TerrainSpec {
             }
         }
 
-        let spacing_m = positive("spacing_m", self.spacing_m.unwrap_or(DEFAULT_SPACING_M))?;
-        let ramp_m = self.ramp_m.unwrap_or(DEFAULT_RAMP_M);
-        if !(ramp_m.is_finite() && ramp_m >= 0.0) {
-            return Err(error(
-                "ramp_m",
-                format!("must be non-negative and finite (got {ramp_m})"),
-            ));
-        }
+        let spacing_m = in_range(
+            "spacing_m",
+            plausible::SPACING_M,
+            self.spacing_m.unwrap_or(DEFAULT_SPACING_M),
+        )?;
+        let ramp_m = in_range(
+            "ramp_m",
+            plausible::RAMP_M,
+            self.ramp_m.unwrap_or(DEFAULT_RAMP_M),
+        )?;
 
         let roughness = match kind {
             RoughnessKind::Flat => Roughness::Flat,
             RoughnessKind::Measured => match &self.file {
-                Some(file) if !file.as_os_str().is_empty() => {
-                    Roughness::Measured { file: file.clone() }
-                }
+                // the profile is used at its own resolution unless the file asks for a grid
+                Some(file) if !file.as_os_str().is_empty() => Roughness::Measured {
+                    file: file.clone(),
+                    resampled: self.spacing_m.is_some(),
+                },
                 Some(_) => return Err(error("file", "must not be empty")),
                 None => return Err(error("file", "is required with kind = \"measured\"")),
             },
@@ -292,26 +293,51 @@ impl TerrainSpec {
                             "give either `variance_m2` or `n00_cycles_per_m`, not both",
                         ));
                     }
-                    (_, Some(n00)) => {
-                        shaping_filter::a_per_m_for_cut_on(positive("n00_cycles_per_m", n00)?)
-                    }
+                    (_, Some(n00)) => shaping_filter::a_per_m_for_cut_on(in_range(
+                        "n00_cycles_per_m",
+                        plausible::CUT_ON_CYCLES_PER_M,
+                        n00,
+                    )?),
                     (v, None) => {
-                        let variance = positive("variance_m2", v.unwrap_or(DEFAULT_VARIANCE_M2))?;
-                        shaping_filter::a_per_m_for_variance(gd_n0_m3, variance)
+                        let variance = in_range(
+                            "variance_m2",
+                            plausible::VARIANCE_M2,
+                            v.unwrap_or(DEFAULT_VARIANCE_M2),
+                        )?;
+                        let a = shaping_filter::a_per_m_for_variance(gd_n0_m3, variance);
+                        let n00 = a / (2.0 * std::f64::consts::PI);
+                        if !plausible::CUT_ON_CYCLES_PER_M.contains(n00) {
+                            return Err(error(
+                                "variance_m2",
+                                format!(
+                                    "{variance} m² at G_d(n0) = {gd_n0_m3} m³ puts the shaping \
+                                     filter's cut-on at n00 = {n00:.3e} cycles/m, outside the \
+                                     plausible range {}: give n00_cycles_per_m instead",
+                                    plausible::CUT_ON_CYCLES_PER_M
+                                ),
+                            ));
+                        }
+                        a
                     }
                 };
                 Roughness::ShapingFilter { gd_n0_m3, a_per_m }
             }
             RoughnessKind::Harmonic => {
                 let gd_n0_m3 = self.level()?;
-                let waviness = positive("waviness", self.waviness.unwrap_or(DEFAULT_WAVINESS))?;
-                let n_min = positive(
+                let waviness = in_range(
+                    "waviness",
+                    plausible::WAVINESS,
+                    self.waviness.unwrap_or(DEFAULT_WAVINESS),
+                )?;
+                let n_min = in_range(
                     "n_min_cycles_per_m",
+                    plausible::BAND_EDGE_CYCLES_PER_M,
                     self.n_min_cycles_per_m
                         .unwrap_or(DEFAULT_N_MIN_CYCLES_PER_M),
                 )?;
-                let n_max = positive(
+                let n_max = in_range(
                     "n_max_cycles_per_m",
+                    plausible::BAND_EDGE_CYCLES_PER_M,
                     self.n_max_cycles_per_m
                         .unwrap_or(DEFAULT_N_MAX_CYCLES_PER_M),
                 )?;
@@ -352,12 +378,9 @@ impl TerrainSpec {
             self.tracks.unwrap_or(TracksKind::Independent),
             self.coherence,
         ) {
-            (TracksKind::Coherent, Some(c)) if (0.0..=1.0).contains(&c) => {
-                Tracks::Coherent { coherence: c }
-            }
-            (TracksKind::Coherent, Some(c)) => {
-                return Err(error("coherence", format!("must lie in [0, 1] (got {c})")));
-            }
+            (TracksKind::Coherent, Some(c)) => Tracks::Coherent {
+                coherence: in_range("coherence", plausible::COHERENCE, c)?,
+            },
             (TracksKind::Coherent, None) => {
                 return Err(error("coherence", "is required with tracks = \"coherent\""));
             }
@@ -371,6 +394,17 @@ impl TerrainSpec {
             (TracksKind::Identical, None) => Tracks::Identical,
         };
 
+        let obstacles = self.obstacles.as_deref().unwrap_or_default();
+        if obstacles.len() > plausible::MAX_OBSTACLES {
+            return Err(error(
+                "obstacles",
+                format!(
+                    "{} obstacles: at most {} fit on one road",
+                    obstacles.len(),
+                    plausible::MAX_OBSTACLES
+                ),
+            ));
+        }
         Ok(Terrain {
             roughness,
             tracks,
@@ -381,10 +415,8 @@ impl TerrainSpec {
                 .envelope
                 .as_ref()
                 .map_or(Ok(default_envelope()), EnvelopeSpec::validate)?,
-            obstacles: self
-                .obstacles
+            obstacles: obstacles
                 .iter()
-                .flatten()
                 .enumerate()
                 .map(|(i, o)| o.validate(i))
                 .collect::<Result<_, _>>()?,
@@ -399,7 +431,7 @@ impl TerrainSpec {
                 "give either `class` or `gd_n0_m3`, not both",
             )),
             (Some(class), None) => Ok(class.gd_n0_m3()),
-            (None, Some(gd)) => positive("gd_n0_m3", gd),
+            (None, Some(gd)) => in_range("gd_n0_m3", plausible::GD_N0_M3, gd),
             (None, None) => Ok(DEFAULT_CLASS.gd_n0_m3()),
         }
     }
@@ -436,11 +468,23 @@ impl EnvelopeSpec {
         Ok(match kind {
             EnvelopeKind::None => Envelope::None,
             EnvelopeKind::MovingAverage => Envelope::MovingAverage {
-                window_m: positive(&key("window_m"), self.window_m.unwrap_or(DEFAULT_WINDOW_M))?,
+                window_m: in_range(
+                    &key("window_m"),
+                    plausible::WINDOW_M,
+                    self.window_m.unwrap_or(DEFAULT_WINDOW_M),
+                )?,
             },
             EnvelopeKind::Disc => Envelope::Disc {
-                radius_m: positive(&key("radius_m"), self.radius_m.unwrap_or(DEFAULT_RADIUS_M))?,
-                pitch_m: positive(&key("pitch_m"), self.pitch_m.unwrap_or(DEFAULT_PITCH_M))?,
+                radius_m: in_range(
+                    &key("radius_m"),
+                    plausible::RADIUS_M,
+                    self.radius_m.unwrap_or(DEFAULT_RADIUS_M),
+                )?,
+                pitch_m: in_range(
+                    &key("pitch_m"),
+                    plausible::PITCH_M,
+                    self.pitch_m.unwrap_or(DEFAULT_PITCH_M),
+                )?,
             },
         })
     }

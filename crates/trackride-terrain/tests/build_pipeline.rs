@@ -76,7 +76,7 @@ fn flat_road_is_zero_everywhere() {
 }
 
 #[test]
-fn measured_profile_is_resampled_shifted_and_faded() {
+fn measured_profile_asked_onto_a_grid_is_resampled_shifted_and_faded() {
     // A 0.1 m grid of z = 0.5 + 0.01 s (left) and 0.2 sin(s) (right), 60 m long.
     let s: Vec<f64> = (0..=600).map(|k| k as f64 * 0.1).collect();
     let measured = Profile::new(
@@ -88,6 +88,7 @@ fn measured_profile_is_resampled_shifted_and_faded() {
     let terrain = Terrain {
         roughness: Roughness::Measured {
             file: "road.csv".into(),
+            resampled: true,
         },
         envelope: Envelope::None,
         ..paper()
@@ -182,4 +183,74 @@ fn bad_lengths_and_overridden_fields_are_errors() {
         }),
         "roughness.n_max_cycles_per_m"
     );
+}
+
+/// A 0.02 m survey is used as surveyed: the raw profile holds its samples (less the start
+/// height, faded in), on its own grid, not those of the scenario's 0.05 m spacing; so a
+/// 0.1 m wavelength, which 0.05 m sampling would alias to nothing, survives.
+#[test]
+fn measured_profile_is_used_at_its_own_resolution() {
+    let n = 5001; // 100 m at 0.02 m
+    let wave = |k: usize| 0.01 * (std::f64::consts::TAU * k as f64 * 0.02 / 0.1).sin();
+    let left: Vec<f64> = (0..n).map(|k| 0.3 + wave(k)).collect();
+    let right: Vec<f64> = (0..n).map(|k| -0.1 + 2.0 * wave(k)).collect();
+    let measured = Profile::new(0.02, left.clone(), right.clone()).unwrap();
+    let terrain = Terrain {
+        roughness: Roughness::Measured {
+            file: "survey.csv".into(),
+            resampled: false,
+        },
+        envelope: Envelope::None,
+        ramp_m: 20.0,
+        ..paper()
+    };
+    assert_eq!(terrain.grid_spacing_m(Some(&measured)), 0.02);
+    let p = terrain.build(90.0, Some(&measured)).unwrap();
+    assert_eq!(p.raw.spacing_m(), 0.02);
+    assert_eq!(p.raw.len(), 4501);
+    for j in 1000..4501 {
+        assert_eq!(p.raw.track(Track::Left)[j], left[j] - left[0]);
+        assert_eq!(p.raw.track(Track::Right)[j], right[j] - right[0]);
+    }
+    let peak = p.raw.track(Track::Left)[1000..]
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(peak > 0.009, "the 0.1 m wavelength is kept: {peak}");
+}
+
+/// An obstacle the run never reaches is an error, not a road without it.
+#[test]
+fn an_obstacle_past_the_end_of_the_course_is_an_error() {
+    let mut t = paper();
+    t.obstacles = vec![trackride_terrain::Obstacle {
+        shape: trackride_terrain::ObstacleShape::HalfRound { height_m: 0.2 },
+        at_m: 600.0,
+        tracks: trackride_terrain::ObstacleTracks::Both,
+    }];
+    let e = t.build(400.0, None).unwrap_err();
+    assert!(
+        matches!(e, TerrainError::ObstaclePastTheEnd { index: 0, .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("600 m"), "{e}");
+    assert!(t.build(700.0, None).is_ok());
+}
+
+/// A harmonic road whose sum would take hours is refused before it starts.
+#[test]
+fn a_harmonic_road_over_the_work_limit_is_refused() {
+    let t = Terrain {
+        roughness: Roughness::Harmonic {
+            gd_n0_m3: 1e-3,
+            waviness: 2.0,
+            n_min_cycles_per_m: 0.01,
+            n_max_cycles_per_m: 2.0,
+            components: 1_000_000,
+        },
+        ..paper()
+    };
+    assert!(matches!(
+        t.build(1e6, None),
+        Err(TerrainError::TooMuchWork { .. })
+    ));
 }

@@ -117,7 +117,7 @@ fn obstacle_errors_name_the_entry_and_the_key() {
             "[[obstacles]]\nkind = \"step\"\nat_m = 1.0\nheight_m = 0.1\n\
              [[obstacles]]\nkind = \"ramp\"\nat_m = 1.0\nheight_m = 0.1\nlength_m = -2.0\n",
             "terrain.obstacles[1].length_m",
-            "positive",
+            "plausible range 0.1 to 1000 m",
         ),
         (
             "[[obstacles]]\nkind = \"trench\"\nat_m = 1.0\ndepth_m = 0.1\nwidth_m = 1.0\n\
@@ -128,7 +128,7 @@ fn obstacle_errors_name_the_entry_and_the_key() {
         (
             "[[obstacles]]\nkind = \"half-round\"\nat_m = -3.0\nheight_m = 0.1\n",
             "terrain.obstacles[0].at_m",
-            "non-negative",
+            "≥ 0 m",
         ),
     ];
     for (text, key, why) in cases {

@@ -99,10 +99,20 @@ fn each_kind_validates_with_its_own_keys() {
     assert_eq!(
         t.roughness,
         Roughness::Measured {
-            file: "road.csv".into()
-        }
+            file: "road.csv".into(),
+            resampled: false
+        },
+        "a measured profile is used at its own resolution unless a grid is asked for"
     );
     assert_eq!(t.envelope, Envelope::None);
+    let t = validate("kind = \"measured\"\nfile = \"road.csv\"\nspacing_m = 0.05").unwrap();
+    assert_eq!(
+        t.roughness,
+        Roughness::Measured {
+            file: "road.csv".into(),
+            resampled: true
+        }
+    );
 
     let t = validate("kind = \"flat\"\n[envelope]\nkind = \"moving-average\"").unwrap();
     assert_eq!(t.roughness, Roughness::Flat);
@@ -172,7 +182,7 @@ fn a_key_of_another_kind_is_an_error() {
 fn out_of_range_values_name_their_key() {
     let e = validate("spacing_m = -0.05").unwrap_err();
     assert_eq!(e.key, "terrain.spacing_m");
-    assert!(e.reason.contains("positive"), "{e}");
+    assert!(e.reason.contains("plausible range 0.001 to 1 m"), "{e}");
     for (text, key) in [
         ("spacing_m = 0.0", "terrain.spacing_m"),
         ("ramp_m = -1.0", "terrain.ramp_m"),
@@ -228,4 +238,79 @@ fn unknown_keys_and_names_are_rejected_by_the_parser() {
     let spec = parse("kind = \"flat\"\n[envelope]\nkind = \"disc\"");
     assert_eq!(spec.kind, Some(RoughnessKind::Flat));
     assert_eq!(spec.envelope.unwrap().kind, Some(EnvelopeKind::Disc));
+}
+
+/// Values that parse but mean nothing (a road flat to the last digit, a disc as wide as a
+/// county, a half-round as tall as the sky) are refused with the plausible range in the
+/// message (docs/RANGES.md), for every key of the table.
+#[test]
+fn implausible_values_are_refused_with_their_range() {
+    for (text, key, range) in [
+        ("spacing_m = 1e300", "terrain.spacing_m", "0.001 to 1 m"),
+        ("spacing_m = 1e-9", "terrain.spacing_m", "0.001 to 1 m"),
+        ("ramp_m = 1e300", "terrain.ramp_m", "0 to 1000 m"),
+        ("variance_m2 = 1e300", "terrain.variance_m2", "1e-8 to 1 m²"),
+        (
+            "n00_cycles_per_m = 1e300",
+            "terrain.n00_cycles_per_m",
+            "1e-5 to 1 cycles/m",
+        ),
+        ("gd_n0_m3 = 1e300", "terrain.gd_n0_m3", "1e-7 to 1 m³"),
+        (
+            "class = \"A\"\nvariance_m2 = 0.064",
+            "terrain.variance_m2",
+            "cut-on",
+        ),
+        (
+            "kind = \"harmonic\"\nwaviness = 1e300",
+            "terrain.waviness",
+            "0.5 to 5",
+        ),
+        (
+            "kind = \"harmonic\"\nn_min_cycles_per_m = 1e-300",
+            "terrain.n_min_cycles_per_m",
+            "1e-5 to 100 cycles/m",
+        ),
+        (
+            "[envelope]\nradius_m = 1e300",
+            "terrain.envelope.radius_m",
+            "0.05 to 2 m",
+        ),
+        (
+            "[envelope]\npitch_m = 1e300",
+            "terrain.envelope.pitch_m",
+            "0.01 to 2 m",
+        ),
+        (
+            "[envelope]\nkind = \"moving-average\"\nwindow_m = 1e9",
+            "terrain.envelope.window_m",
+            "0.001 to 100 m",
+        ),
+        (
+            "[[obstacles]]\nkind = \"half-round\"\nat_m = 60.0\nheight_m = 1e50",
+            "terrain.obstacles[0].height_m",
+            "0 to 2 m",
+        ),
+        (
+            "[[obstacles]]\nkind = \"step\"\nat_m = 60.0\nheight_m = -1e300",
+            "terrain.obstacles[0].height_m",
+            "-2 to 2 m",
+        ),
+        (
+            "[[obstacles]]\nkind = \"washboard\"\nat_m = 1.0\namplitude_m = 0.1\nwavelength_m = 1e-300\ncycles = 3",
+            "terrain.obstacles[0].wavelength_m",
+            "0.05 to 100 m",
+        ),
+        (
+            "[[obstacles]]\nkind = \"trench\"\nat_m = inf\ndepth_m = 0.1\nwidth_m = 1.0",
+            "terrain.obstacles[0].at_m",
+            "≥ 0 m",
+        ),
+    ] {
+        let e = validate(text).unwrap_err();
+        assert_eq!(e.key, key, "{text}");
+        assert!(e.reason.contains(range), "{text}: {e}");
+    }
+    let many = "[[obstacles]]\nkind = \"step\"\nat_m = 1.0\nheight_m = 0.0\n".repeat(10_001);
+    assert_eq!(validate(&many).unwrap_err().key, "terrain.obstacles");
 }

@@ -112,7 +112,10 @@ pub fn run(a: Args) -> Result<()> {
     }
     if let Some(file) = &a.terrain_file {
         l.measured = Some(loading::measured_profile(file)?);
-        sc.terrain.roughness = Roughness::Measured { file: file.clone() };
+        sc.terrain.roughness = Roughness::Measured {
+            file: file.clone(),
+            resampled: false,
+        };
     }
     let name = if sc.name.is_empty() {
         scenario_path
