@@ -1,16 +1,49 @@
 //! A run: which vehicle, how fast, how long, over what terrain, with which integrator and
-//! output rate. `ScenarioSpec` is the TOML file; `Scenario` the validated run.
+//! output rate. `ScenarioSpec` is the TOML file; `Scenario` the validated run, every setting
+//! within its plausible range ([`ranges`], docs/RANGES.md).
 
 use crate::error::SpecError;
 use crate::integrate::{AdaptiveMethod, AdaptiveParameters};
 use crate::units::M_S_PER_KMH;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
-use trackride_terrain::{Terrain, TerrainSpec};
+use trackride_terrain::{Range, Terrain, TerrainSpec};
+
+/// Plausible ranges of a scenario's settings (docs/RANGES.md); the terrain's are in
+/// `trackride_terrain::plausible`.
+pub mod ranges {
+    use trackride_terrain::Range;
+    pub const SPEED_KMH: Range = Range::new(0.5, 150.0, "km/h");
+    /// Simulated time (up to a day).
+    pub const DURATION_S: Range = Range::new(0.01, 86_400.0, "s");
+    /// Output rate: the ride's content lies below 100 Hz; impacts want a few kHz at most.
+    pub const RATE_HZ: Range = Range::new(50.0, 10_000.0, "Hz");
+    /// RK4 step, or the largest adaptive step.
+    pub const STEP_S: Range = Range::new(1e-5, 0.1, "s");
+    pub const RTOL: Range = Range::new(1e-12, 0.05, "");
+    /// Absolute tolerance, state units (m, rad, m/s, rad/s).
+    pub const ATOL: Range = Range::new(1e-15, 1.0, "");
+    pub const EVENT_STEP_S: Range = Range::new(1e-6, 0.1, "s");
+    /// Smallest adaptive step before a run fails (it bounds a run's work).
+    pub const MIN_STEP_S: Range = Range::new(1e-15, 1e-3, "s");
+    /// Output samples a run may write, `output.max_samples` (about 1.3 GB of timeseries.csv
+    /// for the default 2 000 000).
+    pub const DEFAULT_MAX_SAMPLES: u64 = 2_000_000;
+    pub const MAX_SAMPLES: Range = Range::new(1.0, 1e9, "samples");
+}
+
+/// `value` within `range`, else the error naming `key` and the range.
+pub fn in_range(key: &str, range: Range, value: f64) -> Result<f64, SpecError> {
+    range
+        .check(value)
+        .map_err(|reason| SpecError::new(key, reason))
+}
 
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioSpec {
+    /// The run's name, used as the name of its output directory (`out/<name>`): a file name,
+    /// never a path.
     #[serde(default)]
     pub name: String,
     /// Vehicle file, relative to the scenario file.
@@ -79,6 +112,10 @@ pub struct IntegratorSpec {
     /// (docs/PERFORMANCE.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub event_step_s: Option<f64>,
+    /// Adaptive methods: the smallest step; a run that needs a smaller one fails (it bounds
+    /// the work of a run). Absent: 1e-12 s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_step_s: Option<f64>,
 }
 
 impl Default for IntegratorSpec {
@@ -89,6 +126,7 @@ impl Default for IntegratorSpec {
             rtol: default_rtol(),
             atol: default_atol(),
             event_step_s: None,
+            min_step_s: None,
         }
     }
 }
@@ -99,12 +137,17 @@ pub struct OutputSpec {
     /// Sample rate of the written time histories and of all statistics, Hz.
     #[serde(default = "default_rate")]
     pub rate_hz: f64,
+    /// Most output samples a run may write (duration × rate + 1); raise it for longer or
+    /// finer records. Absent: `ranges::DEFAULT_MAX_SAMPLES`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_samples: Option<u64>,
 }
 
 impl Default for OutputSpec {
     fn default() -> Self {
         OutputSpec {
             rate_hz: default_rate(),
+            max_samples: None,
         }
     }
 }
@@ -178,52 +221,111 @@ pub struct Scenario {
     pub terrain: Terrain,
     pub integrator: IntegratorChoice,
     pub output_rate_hz: f64,
+    /// Most output samples the run may write (`output.max_samples`).
+    pub max_output_samples: u64,
 }
 
-/// An adaptive method's relative tolerance: positive and tight enough to mean something.
-pub fn relative_tolerance(key: &str, rtol: f64) -> Result<f64, SpecError> {
-    let rtol = positive(key, rtol)?;
-    if rtol >= 0.1 {
+impl Scenario {
+    /// The checks that tie settings together, again after a caller changed a setting (a
+    /// command-line override): the record fits `max_output_samples`, and every obstacle lies
+    /// on the course the leading wheel travels.
+    pub fn check_run(&self) -> Result<(), SpecError> {
+        let samples = crate::simulate::output_samples(self.duration_s, self.output_rate_hz);
+        if samples > self.max_output_samples {
+            return Err(SpecError::new(
+                "output.rate_hz",
+                format!(
+                    "{} Hz over {} s is {samples} output samples, over the limit of {} \
+                     (output.max_samples): lower rate_hz or duration_s, or raise \
+                     output.max_samples",
+                    self.output_rate_hz, self.duration_s, self.max_output_samples
+                ),
+            ));
+        }
+        let course_m = self.speed_m_s * self.duration_s;
+        if let Some((i, o)) = self
+            .terrain
+            .obstacles
+            .iter()
+            .enumerate()
+            .find(|(_, o)| o.at_m > course_m)
+        {
+            return Err(SpecError::new(
+                format!("terrain.obstacles[{i}].at_m"),
+                format!(
+                    "{} m lies past the end of the course: the leading wheel travels {:.1} m \
+                     in {} s at {} km/h",
+                    o.at_m,
+                    course_m,
+                    self.duration_s,
+                    self.speed_m_s / M_S_PER_KMH
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A run's `name`: empty (the file's name is used) or a plain file name, since it names the
+/// output directory; a path (`../x`, `/tmp/x`) would write elsewhere.
+pub fn check_name(name: &str) -> Result<(), SpecError> {
+    let bad = name.contains(['/', '\\'])
+        || name == "."
+        || name == ".."
+        || name.chars().any(char::is_control)
+        || name.len() > 200;
+    if bad {
         return Err(SpecError::new(
-            key,
-            format!("{rtol} is too loose to mean anything; use 1e-2 or less"),
+            "name",
+            format!(
+                "{name:?} names the output directory out/<name>: it must be a plain file name \
+                 (no / or \\, not . or .., no control characters, at most 200 bytes)"
+            ),
         ));
     }
-    Ok(rtol)
+    Ok(())
 }
 
-fn positive(key: &str, x: f64) -> Result<f64, SpecError> {
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(SpecError::new(
-            key,
-            format!("must be a positive number, got {x}"),
-        ))
-    }
+/// An adaptive method's relative tolerance: tight enough to mean something, not so tight that
+/// rounding decides the steps.
+pub fn relative_tolerance(key: &str, rtol: f64) -> Result<f64, SpecError> {
+    in_range(key, ranges::RTOL, rtol)
 }
 
 impl IntegratorSpec {
     pub fn validate(&self) -> Result<IntegratorChoice, SpecError> {
-        let step_s = positive("integrator.step_s", self.step_s)?;
+        let step_s = in_range("integrator.step_s", ranges::STEP_S, self.step_s)?;
         let method = match self.method {
             MethodSpec::Rk4 => return Ok(IntegratorChoice::Rk4 { step_s }),
             MethodSpec::Dopri5 => AdaptiveMethod::Dopri5,
             MethodSpec::Tsit5 => AdaptiveMethod::Tsit5,
         };
         let rtol = relative_tolerance("integrator.rtol", self.rtol)?;
-        let atol = positive("integrator.atol", self.atol)?;
+        let atol = in_range("integrator.atol", ranges::ATOL, self.atol)?;
         let event_step_s = match self.event_step_s {
-            Some(h) => positive("integrator.event_step_s", h)?,
+            Some(h) => in_range("integrator.event_step_s", ranges::EVENT_STEP_S, h)?,
             None => f64::INFINITY,
         };
+        let min_step_s = match self.min_step_s {
+            Some(h) => in_range("integrator.min_step_s", ranges::MIN_STEP_S, h)?,
+            None => 1e-12,
+        };
+        if min_step_s > step_s.min(event_step_s) {
+            return Err(SpecError::new(
+                "integrator.min_step_s",
+                format!(
+                    "{min_step_s} s is above the largest step ({} s)",
+                    step_s.min(event_step_s)
+                ),
+            ));
+        }
         Ok(IntegratorChoice::Adaptive {
             method,
             parameters: AdaptiveParameters {
                 rtol,
                 atol,
                 max_step_s: step_s,
-                min_step_s: 1e-12,
+                min_step_s,
                 event_step_s,
             },
         })
@@ -232,12 +334,22 @@ impl IntegratorSpec {
 
 impl ScenarioSpec {
     pub fn validate(&self) -> Result<Scenario, SpecError> {
-        let speed_kmh = positive("speed_kmh", self.speed_kmh)?;
-        let duration_s = positive("duration_s", self.duration_s)?;
-        let rate = positive("output.rate_hz", self.output.rate_hz)?;
+        check_name(&self.name)?;
+        let speed_kmh = in_range("speed_kmh", ranges::SPEED_KMH, self.speed_kmh)?;
+        let duration_s = in_range("duration_s", ranges::DURATION_S, self.duration_s)?;
+        let rate = in_range("output.rate_hz", ranges::RATE_HZ, self.output.rate_hz)?;
+        let max_samples = self
+            .output
+            .max_samples
+            .unwrap_or(ranges::DEFAULT_MAX_SAMPLES);
+        in_range(
+            "output.max_samples",
+            ranges::MAX_SAMPLES,
+            max_samples as f64,
+        )?;
         let integrator = self.integrator.validate()?;
         let terrain = self.terrain.validate()?;
-        Ok(Scenario {
+        let scenario = Scenario {
             name: self.name.clone(),
             vehicle: self.vehicle.clone(),
             model: self.model,
@@ -246,7 +358,10 @@ impl ScenarioSpec {
             terrain,
             integrator,
             output_rate_hz: rate,
-        })
+            max_output_samples: max_samples,
+        };
+        scenario.check_run()?;
+        Ok(scenario)
     }
 }
 
@@ -299,6 +414,79 @@ mod tests {
             integrator("method = \"rk4\"\nstep_s = 0.002\n").unwrap(),
             IntegratorChoice::Rk4 { step_s: 0.002 }
         );
+    }
+
+    fn scenario(extra: &str) -> Result<Scenario, SpecError> {
+        let spec: ScenarioSpec =
+            toml::from_str(&format!("vehicle = \"v.toml\"\n{extra}")).expect("scenario TOML");
+        spec.validate()
+    }
+
+    /// Settings that parse but mean nothing, or that would make a run spin or write
+    /// gigabytes, are refused with the range or the limit, and how to raise it.
+    #[test]
+    fn implausible_settings_are_refused_with_their_range() {
+        assert!(scenario("").is_ok());
+        for (text, key, why) in [
+            ("speed_kmh = 1e300", "speed_kmh", "0.5 to 150 km/h"),
+            ("duration_s = 1e300", "duration_s", "0.01 to 86400 s"),
+            (
+                "[output]\nrate_hz = 1e-300",
+                "output.rate_hz",
+                "50 to 10000 Hz",
+            ),
+            (
+                "[output]\nrate_hz = 1e9",
+                "output.rate_hz",
+                "50 to 10000 Hz",
+            ),
+            (
+                "duration_s = 3600.0\n[output]\nrate_hz = 1000.0",
+                "output.rate_hz",
+                "3600001 output samples, over the limit of 2000000 (output.max_samples)",
+            ),
+            (
+                "[integrator]\nstep_s = 1e-300",
+                "integrator.step_s",
+                "1e-5 to 0.1 s",
+            ),
+            (
+                "[integrator]\natol = 1e300",
+                "integrator.atol",
+                "1e-15 to 1",
+            ),
+            (
+                "[integrator]\nrtol = 0.5",
+                "integrator.rtol",
+                "1e-12 to 0.05",
+            ),
+            (
+                "[integrator]\nmin_step_s = 0.05",
+                "integrator.min_step_s",
+                "1e-15 to 0.001 s",
+            ),
+            (
+                "[integrator]\nmin_step_s = 1e-4\nevent_step_s = 1e-5",
+                "integrator.min_step_s",
+                "above the largest step",
+            ),
+            ("name = \"../../x\"", "name", "plain file name"),
+            ("name = \"/tmp/x\"", "name", "plain file name"),
+            ("name = \"..\"", "name", "plain file name"),
+            (
+                "[[terrain.obstacles]]\nkind = \"half-round\"\nat_m = 600.0\nheight_m = 0.2",
+                "terrain.obstacles[0].at_m",
+                "past the end of the course",
+            ),
+        ] {
+            let e = scenario(text).unwrap_err();
+            assert_eq!(e.key, key, "{text}");
+            assert!(e.reason.contains(why), "{text}: {e}");
+        }
+        let long =
+            scenario("duration_s = 3600.0\n[output]\nrate_hz = 1000.0\nmax_samples = 4000000");
+        assert_eq!(long.unwrap().max_output_samples, 4_000_000);
+        assert!(scenario("name = \"case A, 85 bar\"").is_ok());
     }
 
     #[test]
