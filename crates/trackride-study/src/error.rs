@@ -31,6 +31,9 @@ pub enum StudyError {
     /// The output directory holds results that do not belong to this study.
     #[error("{path}: {reason}")]
     Foreign { path: PathBuf, reason: String },
+    /// Another sweep holds the output directory.
+    #[error("{path}: another sweep is writing there: wait for it to finish, or give another --out")]
+    Busy { path: PathBuf },
     #[error("chart {0}")]
     Plot(#[from] trackride_plot::PlotError),
 }

@@ -13,9 +13,9 @@ use trackride_terrain::{Profile, Roughness};
 /// Reads a text file; the CLI passes one that falls back to built-in copies of the examples.
 pub type Reader = dyn Fn(&Path) -> std::io::Result<String> + Sync;
 
-/// Plain `std::fs::read_to_string`.
+/// A regular file of at most `input_file::MAX_TOML_BYTES`, as text.
 pub fn read_file(path: &Path) -> std::io::Result<String> {
-    std::fs::read_to_string(path)
+    crate::input_file::read_text(path, crate::input_file::MAX_TOML_BYTES)
 }
 
 /// A base scenario and the vehicle files it (or a case) names, parsed but not deserialised.
@@ -101,10 +101,13 @@ impl<'r> BaseInputs<'r> {
         if let Some(p) = self.measured.get(path) {
             return Ok(p.clone());
         }
-        let f = std::fs::File::open(path).map_err(|source| StudyError::Read {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let f =
+            crate::input_file::open(path, crate::input_file::MAX_CSV_BYTES).map_err(|source| {
+                StudyError::Read {
+                    path: path.to_path_buf(),
+                    source,
+                }
+            })?;
         let p =
             Arc::new(
                 trackride_terrain::measured::read_csv(f).map_err(|e| StudyError::Parse {

@@ -1,4 +1,4 @@
-//! trackride-study: parametric studies over the trackride model (issue 4).
+//! trackride-study: parametric studies over the trackride model.
 //!
 //! - [`Study`]: a study file (`examples/study-*.toml`) expanded into cases, every case's
 //!   scenario and vehicle materialised and validated before anything runs; parameters are
@@ -11,6 +11,8 @@
 pub mod calibrate;
 pub mod charts;
 pub mod error;
+pub mod finite;
+pub mod input_file;
 pub mod inputs;
 pub mod metrics;
 pub mod nelder_mead;

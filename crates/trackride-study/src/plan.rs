@@ -19,6 +19,11 @@ pub const DEFAULT_CHARTS: &[&str] = &[
     "fdp_exposure_hours",
 ];
 
+/// Most runs (cases × seeds) a study may have unless the caller raises the limit (the
+/// command's `--max-runs`): every case is built and validated before anything runs, so a
+/// runaway range would take gigabytes before the first run.
+pub const DEFAULT_MAX_RUNS: u64 = 10_000;
+
 /// One value a parameter takes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Level {
@@ -176,9 +181,47 @@ fn combinations(parameters: &[Parameter], combine: Combine) -> Vec<Vec<usize>> {
     }
 }
 
+/// Runs the study file asks for, counted before anything is expanded: (cases, seeds, runs),
+/// saturating.
+fn planned_runs(spec: &StudySpec) -> (u128, u128, u128) {
+    let levels = |p: &ParameterSpec| -> u128 {
+        if let Some(v) = &p.values {
+            v.len() as u128
+        } else if let Some(r) = &p.range {
+            r.steps as u128
+        } else {
+            p.sets.as_ref().map_or(1, |s| s.len() as u128)
+        }
+    };
+    let cases = match spec.combine {
+        Combine::Zip => spec.parameters.iter().map(levels).max().unwrap_or(1),
+        Combine::Cartesian => spec
+            .parameters
+            .iter()
+            .fold(1u128, |n, p| n.saturating_mul(levels(p))),
+    };
+    let seeds = match (&spec.seeds, spec.seed_count) {
+        (Some(s), _) => s.len() as u128,
+        (None, Some(n)) => u128::from(n),
+        (None, None) => 1,
+    };
+    (cases, seeds, cases.saturating_mul(seeds))
+}
+
 impl Study {
-    /// Parse, expand and validate `study_file`. Nothing runs; every error is found here.
+    /// Parse, expand and validate `study_file` with at most `DEFAULT_MAX_RUNS` runs. Nothing
+    /// runs; every error is found here.
     pub fn load(study_file: &Path, reader: &Reader) -> Result<Study, StudyError> {
+        Study::load_with_limit(study_file, reader, DEFAULT_MAX_RUNS)
+    }
+
+    /// As `load`, refusing a study of more than `max_runs` runs (cases × seeds) before it is
+    /// expanded.
+    pub fn load_with_limit(
+        study_file: &Path,
+        reader: &Reader,
+        max_runs: u64,
+    ) -> Result<Study, StudyError> {
         let text = reader(study_file).map_err(|source| StudyError::Read {
             path: study_file.to_path_buf(),
             source,
@@ -188,7 +231,13 @@ impl Study {
             reason: e.to_string(),
         })?;
         let dir = study_file.parent().unwrap_or(Path::new(""));
-        Study::from_spec(&spec, study_file, &dir.join(&spec.scenario), reader)
+        Study::from_spec(
+            &spec,
+            study_file,
+            &dir.join(&spec.scenario),
+            reader,
+            max_runs,
+        )
     }
 
     pub fn from_spec(
@@ -196,7 +245,21 @@ impl Study {
         file: &Path,
         scenario_path: &Path,
         reader: &Reader,
+        max_runs: u64,
     ) -> Result<Study, StudyError> {
+        trackride_core::scenario::check_name(&spec.name)
+            .map_err(|e| StudyError::invalid(file, "name", e.reason))?;
+        let (cases, seeds, runs) = planned_runs(spec);
+        if runs > u128::from(max_runs) {
+            return Err(StudyError::invalid(
+                file,
+                "parameter",
+                format!(
+                    "the study asks for {cases} cases × {seeds} seeds = {runs} runs, over the \
+                     limit of {max_runs}: narrow it, or raise the limit (--max-runs)"
+                ),
+            ));
+        }
         let parameters: Vec<Parameter> = spec
             .parameters
             .iter()

@@ -1,7 +1,9 @@
 //! One run of a materialised case over one terrain seed: statics, terrain, integration with
 //! the scenario's equations (the paper's or the multibody reference), summary and the
-//! driver's comfort report.
+//! driver's comfort report. A run that produces a non-finite number fails, naming it
+//! (`finite`): no NaN or infinity reaches a result.
 
+use crate::finite::{self, FiniteWatch};
 use crate::inputs::Materialised;
 use trackride_comfort::report::{ComfortReport, vertical_comfort};
 use trackride_core::{Observer, Prepared, RunParameters, Sample, Summary, SummaryBuilder};
@@ -49,7 +51,8 @@ pub fn run(m: &Materialised, seed: u64, observer: &mut dyn Observer) -> Result<R
         ));
     }
     let mut builder = SummaryBuilder::new(from_s, prepared.vehicle.gravity_m_s2);
-    let mut observers = (&mut builder, observer);
+    let mut watch = FiniteWatch::default();
+    let mut observers = (&mut builder, (&mut watch, observer));
     trackride_validate::run::run_model(
         sc.model,
         &prepared,
@@ -58,10 +61,15 @@ pub fn run(m: &Materialised, seed: u64, observer: &mut dyn Observer) -> Result<R
         &mut observers,
     )
     .map_err(|e| e.to_string())?;
+    watch.check().map_err(|e| e.to_string())?;
     let summary = builder.finish();
+    finite::check(&summary, "summary").map_err(|e| e.to_string())?;
     let driver_acc_m_s2 = builder.into_driver_acc();
     let (comfort, comfort_note) = match vertical_comfort(&driver_acc_m_s2, sc.output_rate_hz) {
-        Ok(r) => (Some(r), None),
+        Ok(r) => {
+            finite::check(&r, "comfort").map_err(|e| e.to_string())?;
+            (Some(r), None)
+        }
         Err(e) => (None, Some(e.to_string())),
     };
     Ok(RunOutput {

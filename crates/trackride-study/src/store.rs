@@ -1,7 +1,9 @@
 //! The results of a sweep on disk: `results.jsonl` (one JSON object per run, the source of
 //! truth) and `results.csv`, both appended as runs finish, and rewritten in (case, seed) order
 //! when a sweep opens them and when it completes. A killed sweep loses at most the line being
-//! written; reopening drops that line, keeps every complete row and skips those runs.
+//! written; reopening drops that line, keeps every complete row and skips those runs. A lock
+//! file in the directory (`.trackride-sweep.lock`, held while the store is open and released
+//! by the system if the process dies) keeps a second sweep from appending to the same files.
 
 use crate::error::StudyError;
 use crate::metrics::METRICS;
@@ -15,6 +17,8 @@ use std::sync::Mutex;
 
 pub const JSONL: &str = "results.jsonl";
 pub const CSV: &str = "results.csv";
+/// The lock against a concurrent sweep into the same directory.
+pub const LOCK: &str = ".trackride-sweep.lock";
 
 /// One run as stored. `metrics` is keyed by the names in `METRICS` (null = not available).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -56,6 +60,8 @@ pub struct Store {
     columns: Vec<String>,
     rows: Mutex<Vec<Row>>,
     writers: Mutex<Option<Writers>>,
+    /// Held while the store is open.
+    _lock: File,
 }
 
 fn write_err(path: &Path) -> impl Fn(std::io::Error) -> StudyError + '_ {
@@ -77,6 +83,26 @@ impl Store {
     /// another study or of changed base files, rewrite both files in order, open them to append.
     pub fn open(dir: &Path, study: &Study) -> Result<Store, StudyError> {
         std::fs::create_dir_all(dir).map_err(write_err(dir))?;
+        let lock_path = dir.join(LOCK);
+        let lock = OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&lock_path)
+            .map_err(write_err(&lock_path))?;
+        match lock.try_lock() {
+            Ok(()) => {}
+            Err(std::fs::TryLockError::WouldBlock) => {
+                return Err(StudyError::Busy {
+                    path: dir.to_path_buf(),
+                });
+            }
+            Err(std::fs::TryLockError::Error(e)) => return Err(write_err(&lock_path)(e)),
+        }
+        // under the lock, a temporary file of a rewrite is a dead sweep's
+        for name in [JSONL, CSV, "cases.csv"] {
+            let _ = std::fs::remove_file(tmp_path(&dir.join(name)));
+        }
         let mut columns: Vec<String> = vec!["case".into(), "seed".into()];
         columns.extend(study.parameters.iter().map(|p| p.name.clone()));
         columns.push("status".into());
@@ -140,6 +166,7 @@ impl Store {
             columns,
             rows: Mutex::new(rows),
             writers: Mutex::new(None),
+            _lock: lock,
         };
         store.rewrite(study)?;
         let open = |name: &str| {
@@ -294,10 +321,15 @@ impl Store {
 
 /// Write through a temporary file and rename, so a kill never leaves a half-written file.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StudyError> {
-    let tmp = path.with_extension(format!(
+    let tmp = tmp_path(path);
+    std::fs::write(&tmp, bytes).map_err(write_err(path))?;
+    std::fs::rename(&tmp, path).map_err(write_err(path))
+}
+
+/// The temporary name `write_atomic` writes `path` under.
+fn tmp_path(path: &Path) -> PathBuf {
+    path.with_extension(format!(
         "{}.tmp",
         path.extension().and_then(|e| e.to_str()).unwrap_or("")
-    ));
-    std::fs::write(&tmp, bytes).map_err(write_err(&tmp))?;
-    std::fs::rename(&tmp, path).map_err(write_err(path))
+    ))
 }

@@ -126,3 +126,25 @@ fn a_changed_base_file_is_not_mixed_with_old_results() {
         .to_string();
     assert!(err.contains("other base files"), "{err}");
 }
+
+/// Two sweeps into one directory would interleave their rows: the second is refused while
+/// the first holds the directory, and may run once it is done.
+#[test]
+fn a_second_sweep_into_the_same_directory_is_refused_while_one_runs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = common::write_study(
+        tmp.path(),
+        "seeds = [1]\n[[parameter]]\npath = \"speed_kmh\"\nvalues = [30.0]\n",
+    );
+    let study = Study::load(&path, &read_file).unwrap();
+    let out = tmp.path().join("out");
+    let held = trackride_study::store::Store::open(&out, &study).unwrap();
+    let e = sweep(&study, &out, &options(Some(1), None)).unwrap_err();
+    assert!(matches!(e, trackride_study::StudyError::Busy { .. }), "{e}");
+    drop(held);
+    assert!(
+        sweep(&study, &out, &options(Some(1), None))
+            .unwrap()
+            .complete
+    );
+}
