@@ -11,8 +11,9 @@ pub use trackride_study::paper::Traces as ChartChannels;
 
 /// Read the chart channels from a `timeseries.csv` written by `trackride simulate`.
 pub fn read_csv(path: &Path) -> Result<ChartChannels> {
-    let mut r =
-        csv::Reader::from_path(path).map_err(|e| anyhow!("cannot read {}: {e}", path.display()))?;
+    let f = trackride_study::input_file::open(path, trackride_study::input_file::MAX_CSV_BYTES)
+        .map_err(|e| anyhow!("cannot read {}: {e}", path.display()))?;
+    let mut r = csv::Reader::from_reader(f);
     let header = r
         .headers()
         .map_err(|e| anyhow!("{}: {e}", path.display()))?

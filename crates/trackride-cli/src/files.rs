@@ -7,6 +7,7 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use trackride_core::SpecError;
+use trackride_study::input_file;
 
 /// A text input: where it came from (for messages) and its contents.
 pub struct Input {
@@ -15,9 +16,10 @@ pub struct Input {
 }
 
 impl Input {
+    /// Reads a TOML input: a regular file of at most `input_file::MAX_TOML_BYTES`.
     pub fn read(path: &Path) -> Result<Input> {
-        let text =
-            fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let text = input_file::read_text(path, input_file::MAX_TOML_BYTES)
+            .with_context(|| format!("cannot read {}", path.display()))?;
         Ok(Input {
             path: path.to_path_buf(),
             text,

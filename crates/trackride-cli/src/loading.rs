@@ -6,7 +6,8 @@ use anyhow::{Context, Result, anyhow};
 use std::path::{Path, PathBuf};
 use trackride_core::vehicle::{Vehicle, VehicleSpec};
 use trackride_core::{Prepared, Scenario, ScenarioSpec};
-use trackride_terrain::Profile;
+use trackride_terrain::measured::{Survey, SurveyGrid};
+use trackride_terrain::{Profile, Roughness, TerrainProfiles};
 
 /// The built-in copies of the shipped paper examples.
 const BUILT_IN: &[(&str, &str)] = &[
@@ -65,6 +66,45 @@ pub struct Loaded {
     pub vehicle_path: PathBuf,
     pub vehicle: Vehicle,
     pub measured: Option<Profile>,
+    /// How the measured profile's file became its grid.
+    pub measured_grid: Option<SurveyGrid>,
+}
+
+impl Loaded {
+    /// Drive over the measured profile in `file` instead of the scenario's terrain, at the
+    /// profile's own resolution.
+    pub fn use_terrain_file(&mut self, file: &Path) -> Result<()> {
+        let survey = measured_survey(file)?;
+        self.measured = Some(survey.profile);
+        self.measured_grid = Some(survey.grid);
+        self.scenario.terrain.roughness = Roughness::Measured {
+            file: file.to_path_buf(),
+            resampled: false,
+        };
+        Ok(())
+    }
+
+    /// What the run's terrain is, for the outputs: the kind, the grid the run used and, for a
+    /// measured profile, whether it was used as surveyed or resampled.
+    pub fn terrain_description(&self, profiles: &TerrainProfiles) -> serde_json::Value {
+        let t = &self.scenario.terrain;
+        let spacing_m = profiles.raw.spacing_m();
+        let mut d = serde_json::json!({ "kind": t.roughness.kind_name(), "spacing_m": spacing_m });
+        if let Roughness::Measured { file, resampled } = &t.roughness {
+            let survey = self
+                .measured_grid
+                .map(|g| format!("{g}; "))
+                .unwrap_or_default();
+            let how = if *resampled {
+                format!("resampled onto the scenario's {spacing_m} m grid (terrain.spacing_m)")
+            } else {
+                format!("used at its own {spacing_m} m spacing")
+            };
+            d["file"] = serde_json::json!(file.display().to_string());
+            d["measured"] = serde_json::json!(format!("{survey}{how}"));
+        }
+        d
+    }
 }
 
 pub fn scenario(path: &Path) -> Result<Loaded> {
@@ -75,22 +115,26 @@ pub fn scenario(path: &Path) -> Result<Loaded> {
     let vehicle_path = dir.join(&scenario.vehicle);
     let (_, vehicle) = vehicle(&vehicle_path)
         .with_context(|| format!("in the vehicle named by {}", path.display()))?;
-    let measured = match &scenario.terrain.roughness {
-        trackride_terrain::Roughness::Measured { file, .. } => {
-            Some(measured_profile(&dir.join(file))?)
-        }
+    let survey = match &scenario.terrain.roughness {
+        Roughness::Measured { file, .. } => Some(measured_survey(&dir.join(file))?),
         _ => None,
     };
     Ok(Loaded {
         scenario,
         vehicle_path,
         vehicle,
-        measured,
+        measured_grid: survey.as_ref().map(|s| s.grid),
+        measured: survey.map(|s| s.profile),
     })
 }
 
 pub fn measured_profile(path: &Path) -> Result<Profile> {
-    let f = std::fs::File::open(path)
+    measured_survey(path).map(|s| s.profile)
+}
+
+/// A measured profile from CSV (a regular file within `input_file::MAX_CSV_BYTES`).
+pub fn measured_survey(path: &Path) -> Result<Survey> {
+    let f = trackride_study::input_file::open(path, trackride_study::input_file::MAX_CSV_BYTES)
         .with_context(|| format!("cannot read the terrain file {}", path.display()))?;
-    trackride_terrain::measured::read_csv(f).map_err(|e| anyhow!("{}: {e}", path.display()))
+    trackride_terrain::measured::read_survey(f).map_err(|e| anyhow!("{}: {e}", path.display()))
 }

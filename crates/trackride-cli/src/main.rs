@@ -1,11 +1,28 @@
 //! `trackride`: the command line over the trackride libraries. Parses arguments, reads and
 //! writes files, prints reports; all physics lives in the library crates.
 
+// Every command prints through `stdout`, so that a reader closing the pipe early ends the
+// printing and not the command (these shadow the standard macros in the whole crate).
+macro_rules! print {
+    ($($arg:tt)*) => { $crate::stdout::print(format_args!($($arg)*)) };
+}
+macro_rules! println {
+    () => { $crate::stdout::print(format_args!("\n")) };
+    ($($arg:tt)*) => { $crate::stdout::println(format_args!($($arg)*)) };
+}
+macro_rules! eprintln {
+    ($($arg:tt)*) => { $crate::stdout::eprint(format_args!($($arg)*), true) };
+}
+
 mod charts;
 mod commands;
 mod decimal;
 mod files;
+mod interrupt;
+mod json_output;
 mod loading;
+mod run_dir;
+mod stdout;
 mod timeseries;
 
 use clap::{Parser, Subcommand};
@@ -59,6 +76,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    interrupt::install();
     let result = match cli.command {
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Static { vehicle, json } => commands::statics::run(&vehicle, json),
@@ -73,9 +91,14 @@ fn main() -> ExitCode {
         Command::Validate(a) => commands::validate::run(a),
         Command::Bench(a) => commands::bench::run(a),
     };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
+    let printed = stdout::finish();
+    match (result, printed) {
+        (Ok(()), None) => ExitCode::SUCCESS,
+        (Ok(()), Some(e)) => {
+            eprintln!("error: cannot write to standard output: {e}");
+            ExitCode::FAILURE
+        }
+        (Err(e), _) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE
         }

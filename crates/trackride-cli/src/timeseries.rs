@@ -1,5 +1,6 @@
 //! `timeseries.csv`: one row per output sample, streamed to disk as the run goes (memory
-//! stays flat), committed only when the run succeeds. Units: SI (m, rad, m/s², rad/s², N);
+//! stays flat), into the run's temporary directory (`run_dir`), which only a successful run
+//! swaps in. Units: SI (m, rad, m/s², rad/s², N);
 //! gas pressures in bar gauge, as the column names say.
 //!
 //! Time and distance are written as the shortest text that reads back to the same f64, so a
@@ -10,10 +11,9 @@
 //! The summary and the comfort analysis use the full values.
 
 use crate::decimal;
-use crate::files::AtomicFile;
+use crate::run_dir::OutputFile;
 use anyhow::{Context, Result, anyhow};
 use std::io::Write;
-use std::path::Path;
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 use trackride_core::vehicle::{STATIONS, StationId};
@@ -66,13 +66,12 @@ pub struct TimeseriesCsv {
     batch: Vec<f64>,
     full: Option<SyncSender<Vec<f64>>>,
     empty: Receiver<Vec<f64>>,
-    writer: Option<JoinHandle<std::io::Result<AtomicFile>>>,
+    writer: Option<JoinHandle<(OutputFile, std::io::Result<()>)>>,
 }
 
 impl TimeseriesCsv {
-    pub fn create(path: &Path) -> Result<TimeseriesCsv> {
-        let mut file = AtomicFile::create(path)?;
-        writeln!(file.file(), "{}", header().join(","))?;
+    pub fn create(mut file: OutputFile) -> Result<TimeseriesCsv> {
+        writeln!(file.writer(), "{}", header().join(",")).map_err(|e| file.error(e))?;
         let (full, batches) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT);
         let (recycle, empty) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT + 2);
         let writer = std::thread::Builder::new()
@@ -87,15 +86,16 @@ impl TimeseriesCsv {
         })
     }
 
-    /// Flush the last rows, wait for the writer and move the file into place.
+    /// Flush the last rows and wait for the writer; an error names the file.
     pub fn commit(mut self) -> Result<()> {
         self.send();
         self.full = None;
         let writer = self.writer.take().expect("the writer runs until commit");
-        let file = writer
+        let (file, written) = writer
             .join()
-            .map_err(|_| anyhow!("the timeseries writer thread panicked"))??;
-        file.commit()
+            .map_err(|_| anyhow!("the timeseries writer thread panicked"))?;
+        written.map_err(|e| file.error(e))?;
+        file.finish()
     }
 
     fn send(&mut self) {
@@ -117,7 +117,7 @@ impl TimeseriesCsv {
 }
 
 impl Drop for TimeseriesCsv {
-    /// Without a commit the writer stops and its temporary file is removed.
+    /// Without a commit the writer stops (the run's temporary directory goes with the run).
     fn drop(&mut self) {
         self.full = None;
         if let Some(w) = self.writer.take() {
@@ -127,21 +127,23 @@ impl Drop for TimeseriesCsv {
 }
 
 fn write_batches(
-    mut file: AtomicFile,
+    mut file: OutputFile,
     batches: Receiver<Vec<f64>>,
     recycle: SyncSender<Vec<f64>>,
-) -> std::io::Result<AtomicFile> {
+) -> (OutputFile, std::io::Result<()>) {
     let mut exact = ryu::Buffer::new();
     let mut text = Vec::new(); // sized by `format_rows`
     // whole batches go straight to the file, past the (then empty) buffer: one copy less
-    file.file().flush()?;
+    let mut written = file.writer().flush();
     for mut batch in batches {
-        let len = format_rows(&batch, &mut text, &mut exact);
-        file.file().get_mut().write_all(&text[..len])?;
+        if written.is_ok() {
+            let len = format_rows(&batch, &mut text, &mut exact);
+            written = file.writer().get_mut().write_all(&text[..len]);
+        }
         batch.clear();
         let _ = recycle.try_send(batch);
     }
-    Ok(file)
+    (file, written)
 }
 
 /// Formats whole rows of `values` as CSV lines into `text` (grown if needed) and returns the
@@ -198,13 +200,15 @@ impl Observer for TimeseriesCsv {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::run_dir::RunDir;
     use trackride_core::eom::{DOF, STATE, StationState};
 
     #[test]
     fn rows_round_trip_in_header_order_across_batches() {
         let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("t.csv");
-        let mut csv = TimeseriesCsv::create(&path).unwrap();
+        let run = RunDir::create(&dir.path().join("run")).unwrap();
+        let path = run.join("t.csv");
+        let mut csv = TimeseriesCsv::create(run.create_file("t.csv").unwrap()).unwrap();
         let rows = BATCH_ROWS * 2 + 7;
         for i in 0..rows {
             let x = i as f64;
@@ -229,7 +233,6 @@ mod tests {
                 road_m: &road,
             });
         }
-        assert!(!path.exists(), "the file appears only on commit");
         csv.commit().unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         let mut lines = text.lines();
@@ -263,15 +266,23 @@ mod tests {
         x * (1.0 + 1.0 / 3.0) + std::f64::consts::PI
     }
 
+    /// A full disk fails the commit with an error that names the file, not only the cause.
     #[test]
-    fn dropping_without_commit_leaves_no_file() {
+    fn a_write_error_names_the_file() {
         let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("t.csv");
-        drop(TimeseriesCsv::create(&path).unwrap());
-        assert_eq!(
-            std::fs::read_dir(dir.path()).unwrap().count(),
-            0,
-            "the temporary file is removed"
+        let run = RunDir::create(&dir.path().join("run")).unwrap();
+        let full = OutputFile::to_device(
+            std::path::Path::new("/dev/full"),
+            run.shown("timeseries.csv"),
+        );
+        let mut csv = TimeseriesCsv::create(full).unwrap();
+        csv.batch
+            .extend(std::iter::repeat_n(1.0, BATCH_ROWS * 2 * COLUMNS));
+        csv.send();
+        let e = csv.commit().unwrap_err().to_string();
+        assert!(
+            e.contains("run/timeseries.csv") && e.contains("No space left"),
+            "{e}"
         );
     }
 
@@ -318,12 +329,15 @@ mod tests {
             // a new file each time: a rename over an existing file costs more than the
             // writing on ext4, which starts the replaced file's writeback in the rename
             let t0 = std::time::Instant::now();
-            let mut csv = TimeseriesCsv::create(&dir.path().join(format!("{i}.csv"))).unwrap();
+            let run = RunDir::create(&dir.path().join(format!("{i}"))).unwrap();
+            let mut csv =
+                TimeseriesCsv::create(run.create_file("timeseries.csv").unwrap()).unwrap();
             for batch in values.chunks(BATCH_ROWS * COLUMNS) {
                 csv.batch.extend_from_slice(batch);
                 csv.send();
             }
             csv.commit().unwrap();
+            run.commit().unwrap();
             total_s.push(t0.elapsed().as_secs_f64());
         }
         let median = crate::commands::bench::median;

@@ -183,7 +183,7 @@ fn a_bad_scenario_value_and_a_wrong_list_length_are_named() {
     );
     fails_with(
         &trackride(&["simulate", s.to_str().unwrap()], tmp.path()),
-        &["s.toml", "speed_kmh", "positive"],
+        &["s.toml", "speed_kmh", "plausible range 0.5 to 150 km/h"],
     );
     let v = vehicle_with(
         tmp.path(),

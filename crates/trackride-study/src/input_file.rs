@@ -14,7 +14,7 @@ pub const MAX_CSV_BYTES: u64 = 4 << 30;
 
 /// `limit` as a person reads it: "16 MiB", "4 GiB".
 fn size_text(bytes: u64) -> String {
-    if bytes >= 1 << 30 && bytes % (1 << 30) == 0 {
+    if bytes >= 1 << 30 && bytes.is_multiple_of(1 << 30) {
         format!("{} GiB", bytes >> 30)
     } else if bytes >= 1 << 20 {
         format!("{:.0} MiB", bytes as f64 / (1u64 << 20) as f64)

@@ -6,6 +6,7 @@
 //! accuracy-versus-cost table; `--sweep N` runs N cases on one and on all cores.
 
 use crate::loading::{self, DEFAULT_SCENARIO, Loaded};
+use crate::run_dir::OutputFile;
 use crate::timeseries::TimeseriesCsv;
 use anyhow::{Result, anyhow};
 use serde_json::json;
@@ -232,7 +233,7 @@ fn time_variant(case: &Case, repeats: usize, naive: bool, with_csv: bool) -> Res
         let _ = trackride_comfort::report::vertical_comfort(&acc, case.params.output_rate_hz);
         post.push(t0.elapsed().as_secs_f64());
         if with_csv {
-            let mut w = TimeseriesCsv::create(&tmp)?;
+            let mut w = TimeseriesCsv::create(OutputFile::create(&tmp)?)?;
             let t0 = Instant::now();
             case.prepared
                 .run(&profiles.enveloped, &case.params, &mut w)
@@ -286,7 +287,7 @@ fn memory(case: &Case, a: &Args) -> Result<()> {
     let before = peak_rss_kib();
     let (road, terrain_kib) = phase_peak(|| case.terrain(case.seed()))?;
     let (_, run_kib) = phase_peak(|| {
-        let mut csv = TimeseriesCsv::create(&tmp)?;
+        let mut csv = TimeseriesCsv::create(OutputFile::create(&tmp)?)?;
         let mut b = SummaryBuilder::statistics_only(case.stats_from_s, g);
         case.prepared
             .run(&road.enveloped, &case.params, &mut (&mut b, &mut csv))

@@ -23,7 +23,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let f = std::fs::File::open(&a.file)
+    let f = trackride_study::input_file::open(&a.file, trackride_study::input_file::MAX_CSV_BYTES)
         .with_context(|| format!("cannot read {}", a.file.display()))?;
     let samples = trackride_comfort::samples::read_column(f, &a.time_column, &a.column)
         .map_err(|e| anyhow!("{}: {e}", a.file.display()))?;
@@ -37,8 +37,9 @@ pub fn run(a: Args) -> Result<()> {
     let report =
         trackride_comfort::report::vertical_comfort(&samples.values[skip..], samples.fs_hz)
             .map_err(|e| anyhow!("{}: column `{}`: {e}", a.file.display(), a.column))?;
+    crate::json_output::finite(&report, &a.file)?;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        println!("{}", crate::json_output::pretty(&report, &a.file)?);
     } else {
         println!(
             "ride comfort of `{}` in {} ({:.1} Hz, {:.1} s)",

@@ -46,7 +46,7 @@ const BUILT_IN: &[(&str, &str)] = &[
 
 /// Read a file; a missing `examples/paper-*.toml` falls back to its built-in copy.
 pub fn read_with_built_ins(path: &Path) -> std::io::Result<String> {
-    match std::fs::read_to_string(path) {
+    match trackride_study::read_file(path) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             let name = path
                 .file_name()

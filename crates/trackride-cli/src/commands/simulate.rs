@@ -2,18 +2,18 @@
 //! Table-2 style summary.
 
 use crate::charts::{self, ChartChannels};
-use crate::files::{OutputDir, write_atomic};
+use crate::json_output;
 use crate::loading::{self, DEFAULT_SCENARIO};
+use crate::run_dir::RunDir;
 use crate::timeseries::TimeseriesCsv;
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Result, anyhow};
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
-use trackride_core::scenario::IntegratorChoice;
-use trackride_core::scenario::ModelKind;
+use trackride_core::scenario::{self, IntegratorChoice, ModelKind, ranges};
 use trackride_core::units::M_S_PER_KMH;
 use trackride_core::{RunParameters, SummaryBuilder};
-use trackride_terrain::Roughness;
+use trackride_study::finite::{self, FiniteWatch};
 use trackride_terrain::spec::{EnvelopeKind, EnvelopeSpec};
 
 #[derive(clap::Args)]
@@ -64,12 +64,9 @@ enum EnvelopeArg {
     Disc,
 }
 
-fn positive(flag: &str, x: f64) -> Result<f64> {
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(anyhow!("{flag}: must be a positive number, got {x}"))
-    }
+/// An override within the range of the scenario key it replaces.
+fn in_range(flag: &str, range: trackride_terrain::Range, x: f64) -> Result<f64> {
+    scenario::in_range(flag, range, x).map_err(|e| anyhow!("{}: {}", e.key, e.reason))
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -80,10 +77,10 @@ pub fn run(a: Args) -> Result<()> {
     let mut l = loading::scenario(&scenario_path)?;
     let sc = &mut l.scenario;
     if let Some(d) = a.duration {
-        sc.duration_s = positive("--duration", d)?;
+        sc.duration_s = in_range("--duration", ranges::DURATION_S, d)?;
     }
     if let Some(v) = a.speed_kmh {
-        sc.speed_m_s = positive("--speed-kmh", v)? * M_S_PER_KMH;
+        sc.speed_m_s = in_range("--speed-kmh", ranges::SPEED_KMH, v)? * M_S_PER_KMH;
     }
     if let Some(m) = a.model {
         sc.model = match m {
@@ -110,13 +107,6 @@ pub fn run(a: Args) -> Result<()> {
             .validate()
             .map_err(|e| anyhow!("--envelope: {}", e.reason))?;
     }
-    if let Some(file) = &a.terrain_file {
-        l.measured = Some(loading::measured_profile(file)?);
-        sc.terrain.roughness = Roughness::Measured {
-            file: file.clone(),
-            resampled: false,
-        };
-    }
     let name = if sc.name.is_empty() {
         scenario_path
             .file_stem()
@@ -129,6 +119,15 @@ pub fn run(a: Args) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&name));
+    l.scenario.check_run().map_err(|e| {
+        anyhow!(
+            "{} (with the command line's settings): {e}",
+            scenario_path.display()
+        )
+    })?;
+    if let Some(file) = &a.terrain_file {
+        l.use_terrain_file(file)?;
+    }
 
     let prepared = loading::prepare(&l.vehicle_path, l.vehicle.clone())?;
     let sc = &l.scenario;
@@ -163,15 +162,19 @@ pub fn run(a: Args) -> Result<()> {
         output_rate_hz: sc.output_rate_hz,
         integrator: sc.integrator,
     };
-    let out = OutputDir::create(&out_path)?;
-    let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"))?;
+    let out = RunDir::create(&out_path)?;
+    let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?)?;
     let mut channels = ChartChannels::default();
+    let mut watch = FiniteWatch::default();
     let t_run = Instant::now();
     let result = {
         let mut observers: (
-            &mut SummaryBuilder,
+            (&mut SummaryBuilder, &mut FiniteWatch),
             (&mut TimeseriesCsv, Option<&mut ChartChannels>),
-        ) = (&mut builder, (&mut csv, a.plots.then_some(&mut channels)));
+        ) = (
+            (&mut builder, &mut watch),
+            (&mut csv, a.plots.then_some(&mut channels)),
+        );
         trackride_validate::run::run_model(
             sc.model,
             &prepared,
@@ -181,7 +184,11 @@ pub fn run(a: Args) -> Result<()> {
         )
     };
     let stats = result.map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
+    watch
+        .check()
+        .map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
     let summary = builder.finish();
+    finite::check(&summary, "summary").map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
     let driver_acc = builder.into_driver_acc();
     let run_s = t_run.elapsed().as_secs_f64();
     let realtime_factor = sc.duration_s / run_s;
@@ -192,8 +199,11 @@ pub fn run(a: Args) -> Result<()> {
     // while the writer thread finishes timeseries.csv; a record too short for the comfort
     // analysis still gives the Table-2 summary
     let comfort = trackride_comfort::report::vertical_comfort(&driver_acc, sc.output_rate_hz);
+    if let Ok(c) = &comfort {
+        finite::check(c, "comfort").map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
+    }
     let post_s = t_post.elapsed().as_secs_f64();
-    csv.commit().context("writing timeseries.csv")?;
+    csv.commit()?;
 
     let method = sc.integrator.name();
     let step = match sc.integrator {
@@ -217,6 +227,7 @@ pub fn run(a: Args) -> Result<()> {
     obj.insert("speed_kmh".into(), json!(sc.speed_m_s / M_S_PER_KMH));
     obj.insert("seed".into(), json!(sc.terrain.seed));
     obj.insert("model".into(), json!(sc.model));
+    obj.insert("terrain".into(), l.terrain_description(&profiles));
     obj.insert("realtime_factor".into(), json!(realtime_factor));
     obj.insert(
         "wall_time_s".into(),
@@ -231,14 +242,14 @@ pub fn run(a: Args) -> Result<()> {
         json!({ "method": method, "settings": step, "steps": stats.integrator.steps,
                 "rejected_steps": stats.integrator.rejected, "rhs_evaluations": stats.integrator.rhs_evaluations }),
     );
-    let text = serde_json::to_string_pretty(&report)?;
+    let text = json_output::pretty(&report, &out.shown("summary.json"))?;
     let charts = if a.plots {
-        charts::write(&out.path, &name, &channels, sc.output_rate_hz, stats_from)?
+        charts::write(out.path(), &name, &channels, sc.output_rate_hz, stats_from)?
     } else {
         Vec::new()
     };
-    write_atomic(&out.join("summary.json"), text.as_bytes())?;
-    out.keep();
+    out.write("summary.json", text.as_bytes())?;
+    out.commit()?;
 
     if a.json {
         println!("{text}");
@@ -257,6 +268,9 @@ pub fn run(a: Args) -> Result<()> {
         stats_from,
         sc.terrain.ramp_m
     );
+    if let Some(how) = report["terrain"]["measured"].as_str() {
+        println!("terrain: measured profile, {how}");
+    }
     println!();
     println!("                                      peak          RMS");
     println!(

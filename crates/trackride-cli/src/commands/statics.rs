@@ -69,8 +69,9 @@ pub fn run(path: &Path, json: bool) -> Result<()> {
     let (_, vehicle) = loading::vehicle(path)?;
     let p = loading::prepare(path, vehicle)?;
     let j = to_json(&p.vehicle, &p.statics);
+    let text = crate::json_output::pretty(&j, path)?;
     if json {
-        println!("{}", serde_json::to_string_pretty(&j)?);
+        println!("{text}");
         return Ok(());
     }
     println!(

@@ -20,10 +20,14 @@ pub struct Args {
     /// Skip the charts.
     #[arg(long)]
     no_charts: bool,
+    /// Most runs (cases × seeds) the study may have; it is refused, before anything is built,
+    /// above that.
+    #[arg(long, value_name = "N", default_value_t = trackride_study::plan::DEFAULT_MAX_RUNS)]
+    max_runs: u64,
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let study = Study::load(&a.study, &read_with_built_ins)?;
+    let study = Study::load_with_limit(&a.study, &read_with_built_ins, a.max_runs)?;
     let out = a
         .out
         .clone()

@@ -1,8 +1,10 @@
 //! `trackride terrain SCENARIO --out DIR`: the scenario's raw and enveloped profiles, their
 //! variance, and the ISO 8608 level and slope fitted to their PSD where the ISO law applies.
+//! Everything is computed before `terrain.csv` is written, and the file reaches DIR only with
+//! the whole run (`run_dir`): a failure leaves no file behind.
 
-use crate::files::{AtomicFile, OutputDir};
 use crate::loading;
+use crate::run_dir::RunDir;
 use anyhow::{Result, anyhow};
 use std::io::Write;
 use std::path::PathBuf;
@@ -75,14 +77,19 @@ pub fn run(a: Args) -> Result<()> {
     let profiles = t
         .build(length, l.measured.as_ref())
         .map_err(|e| anyhow!("{}: terrain: {e}", a.scenario.display()))?;
-    let out = OutputDir::create(&a.out)?;
-    let path = out.join("terrain.csv");
-    let mut f = AtomicFile::create(&path)?;
-    writeln!(
-        f.file(),
-        "distance_m,left_m,right_m,left_enveloped_m,right_enveloped_m"
-    )?;
     let (raw, env) = (&profiles.raw, &profiles.enveloped);
+    let spacing_m = raw.spacing_m();
+    let band = fit_band(&t.roughness, spacing_m);
+    let mut rows = Vec::new();
+    for (name, p) in [("raw", raw), ("enveloped", env)] {
+        for track in [Track::Left, Track::Right] {
+            rows.push((name, track, stats(p, track, t.ramp_m, band)?));
+        }
+    }
+
+    let out = RunDir::create(&a.out)?;
+    let mut f = out.create_file("terrain.csv")?;
+    let mut text = String::from("distance_m,left_m,right_m,left_enveloped_m,right_enveloped_m\n");
     let mut b = ryu::Buffer::new();
     for i in 0..raw.len() {
         let row = [
@@ -92,28 +99,39 @@ pub fn run(a: Args) -> Result<()> {
             env.track(Track::Left)[i],
             env.track(Track::Right)[i],
         ];
-        let mut line = String::with_capacity(96);
         for (j, x) in row.iter().enumerate() {
             if j > 0 {
-                line.push(',');
+                text.push(',');
             }
-            line.push_str(b.format(*x));
+            text.push_str(b.format(*x));
         }
-        writeln!(f.file(), "{line}")?;
+        text.push('\n');
+        if text.len() >= 1 << 20 {
+            f.writer()
+                .write_all(text.as_bytes())
+                .map_err(|e| f.error(e))?;
+            text.clear();
+        }
     }
-    f.commit()?;
-    out.keep();
+    f.writer()
+        .write_all(text.as_bytes())
+        .map_err(|e| f.error(e))?;
+    f.finish()?;
+    out.commit()?;
+    let path = a.out.join("terrain.csv");
 
-    let band = fit_band(&t.roughness, t.spacing_m);
     println!(
         "terrain of {}: {}, {:.1} m at {} m spacing, enveloping {}, seed {}",
         a.scenario.display(),
         t.roughness.kind_name(),
         raw.length_m(),
-        t.spacing_m,
+        spacing_m,
         t.envelope.kind_name(),
         t.seed
     );
+    if let Some(how) = l.terrain_description(&profiles)["measured"].as_str() {
+        println!("  measured profile: {how}");
+    }
     if let Some(v) = t.target_variance_m2() {
         println!("  target variance {v:.5} m² (σ = {:.1} mm)", v.sqrt() * 1e3);
     }
@@ -122,28 +140,25 @@ pub fn run(a: Args) -> Result<()> {
         t.ramp_m, band.0, band.1
     );
     println!("  profile          variance (m²)   σ (mm)   G_d(n0) fitted (1e-6 m³)  class   slope");
-    for (name, p) in [("raw", raw), ("enveloped", env)] {
-        for track in [Track::Left, Track::Right] {
-            let s = stats(p, track, t.ramp_m, band)?;
-            let (level, class, slope) = match s.fit {
-                Some(fit) => (
-                    format!("{:.0}", fit.gd_n0_m3 * 1e6),
-                    Iso8608Class::classify(fit.gd_n0_m3).map_or("-".to_string(), |c| c.to_string()),
-                    format!("{:.3}", fit.slope),
-                ),
-                None => ("-".into(), "-".into(), "-".into()),
-            };
-            println!(
-                "  {:<9} {:<5}  {:>13.5}  {:>7.1}  {:>24}  {:>5}  {:>6}",
-                name,
-                track.to_string(),
-                s.variance_m2,
-                s.variance_m2.sqrt() * 1e3,
-                level,
-                class,
-                slope
-            );
-        }
+    for (name, track, s) in rows {
+        let (level, class, slope) = match s.fit {
+            Some(fit) => (
+                format!("{:.0}", fit.gd_n0_m3 * 1e6),
+                Iso8608Class::classify(fit.gd_n0_m3).map_or("-".to_string(), |c| c.to_string()),
+                format!("{:.3}", fit.slope),
+            ),
+            None => ("-".into(), "-".into(), "-".into()),
+        };
+        println!(
+            "  {:<9} {:<5}  {:>13.5}  {:>7.1}  {:>24}  {:>5}  {:>6}",
+            name,
+            track.to_string(),
+            s.variance_m2,
+            s.variance_m2.sqrt() * 1e3,
+            level,
+            class,
+            slope
+        );
     }
     println!("  wrote {}", path.display());
     Ok(())
