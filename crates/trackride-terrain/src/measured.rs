@@ -262,14 +262,9 @@ fn uniform_profile(
         .iter()
         .all(|h| (h - uniform_step).abs() <= 1e-9 * uniform_step);
     let (step_m, grid, left, right) = if uniform {
-        (
-            uniform_step,
-            SurveyGrid::Uniform {
-                step_m: uniform_step,
-            },
-            left,
-            right,
-        )
+        // the span over the steps, not the median step: no drift along a long survey
+        let step_m = span_m / (distance.len() - 1) as f64;
+        (step_m, SurveyGrid::Uniform { step_m }, left, right)
     } else {
         let step_m = min_step_m;
         let samples = (span_m / step_m * (1.0 + 1e-12)).floor() + 1.0;
