@@ -65,11 +65,12 @@ pub fn run(m: &Materialised, seed: u64, observer: &mut dyn Observer) -> Result<R
     let summary = builder.finish();
     finite::check(&summary, "summary").map_err(|e| e.to_string())?;
     let driver_acc_m_s2 = builder.into_driver_acc();
+    // a report with a non-finite number is no report: the note says why
     let (comfort, comfort_note) = match vertical_comfort(&driver_acc_m_s2, sc.output_rate_hz) {
-        Ok(r) => {
-            finite::check(&r, "comfort").map_err(|e| e.to_string())?;
-            (Some(r), None)
-        }
+        Ok(r) => match finite::check(&r, "comfort") {
+            Ok(()) => (Some(r), None),
+            Err(e) => (None, Some(e.to_string())),
+        },
         Err(e) => (None, Some(e.to_string())),
     };
     Ok(RunOutput {

@@ -198,10 +198,14 @@ pub fn run(a: Args) -> Result<()> {
     let t_post = Instant::now();
     // while the writer thread finishes timeseries.csv; a record too short for the comfort
     // analysis still gives the Table-2 summary
-    let comfort = trackride_comfort::report::vertical_comfort(&driver_acc, sc.output_rate_hz);
-    if let Ok(c) = &comfort {
-        finite::check(c, "comfort").map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
-    }
+    // a report with a non-finite number is no report: its reason goes where the report would
+    let comfort = trackride_comfort::report::vertical_comfort(&driver_acc, sc.output_rate_hz)
+        .map_err(|e| e.to_string())
+        .and_then(|c| {
+            finite::check(&c, "comfort")
+                .map(|()| c)
+                .map_err(|e| e.to_string())
+        });
     let post_s = t_post.elapsed().as_secs_f64();
     csv.commit()?;
 

@@ -83,7 +83,9 @@ pub fn run(a: Args) -> Result<()> {
     let mut rows = Vec::new();
     for (name, p) in [("raw", raw), ("enveloped", env)] {
         for track in [Track::Left, Track::Right] {
-            rows.push((name, track, stats(p, track, t.ramp_m, band)?));
+            let s = stats(p, track, t.ramp_m, band)
+                .map_err(|e| anyhow!("{}: {e}", a.scenario.display()))?;
+            rows.push((name, track, s));
         }
     }
 
