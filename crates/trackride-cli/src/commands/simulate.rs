@@ -20,7 +20,7 @@ use trackride_terrain::spec::{EnvelopeKind, EnvelopeSpec};
 pub struct Args {
     /// Scenario file (TOML); default: the paper's case A (examples/paper-case-a.toml, built in).
     scenario: Option<PathBuf>,
-    /// Output directory [default: out/<scenario name>].
+    /// Output directory, replaced whole by the run [default: out/<scenario name>].
     #[arg(long)]
     out: Option<PathBuf>,
     /// Print the summary as JSON.
