@@ -22,4 +22,7 @@ pub enum RunError {
     },
     #[error("simulation failed {0}")]
     Simulation(#[from] SimulationError),
+    /// A number of the run came out NaN or infinite (named, with its time and station).
+    #[error("{0}")]
+    NonFinite(String),
 }

@@ -5,6 +5,7 @@
 //! bindings all take.
 
 mod error;
+pub mod finite;
 pub mod model;
 pub mod run;
 pub mod series;

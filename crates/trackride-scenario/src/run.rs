@@ -2,6 +2,7 @@
 //! vehicle (statics), the equations the scenario names, the terrain, the run with the caller's
 //! observers, the Table-2 summary, and the ride comfort of the driver's acceleration.
 
+use crate::finite::{self, FiniteWatch};
 use crate::model::VehicleModel;
 use crate::{RunError, Scenario};
 use trackride_comfort::report::{ComfortReport, vertical_comfort};
@@ -36,12 +37,19 @@ pub struct Integrated {
 }
 
 impl Integrated {
-    /// The ride comfort of the driver's record (ISO 2631-1, VDV, FDP, absorbed power).
+    /// The ride comfort of the driver's record (ISO 2631-1, VDV, FDP, absorbed power). A
+    /// report with a non-finite number is no report: the error says why.
     pub fn assess(self) -> RunOutput {
         let comfort = if self.driver_acc_m_s2.is_empty() {
             Err("statistics only: no driver record kept".to_string())
         } else {
-            vertical_comfort(&self.driver_acc_m_s2, self.output_rate_hz).map_err(|e| e.to_string())
+            vertical_comfort(&self.driver_acc_m_s2, self.output_rate_hz)
+                .map_err(|e| e.to_string())
+                .and_then(|r| {
+                    finite::check(&r, "comfort")
+                        .map(|()| r)
+                        .map_err(|e| e.to_string())
+                })
         };
         RunOutput {
             summary: self.summary,
@@ -160,13 +168,20 @@ impl ScenarioRun {
         builder: &mut SummaryBuilder,
         observer: &mut dyn Observer,
     ) -> Result<Integrated, RunError> {
+        // no NaN or infinity reaches an output: a run that produces one fails, naming it
+        let mut watch = FiniteWatch::default();
         let stats = self.vehicle.run(
             &self.profiles.enveloped,
             &self.params,
-            &mut (&mut *builder, observer),
+            &mut (&mut *builder, (&mut watch, observer)),
         )?;
+        watch
+            .check()
+            .map_err(|e| RunError::NonFinite(e.to_string()))?;
+        let summary = builder.finish();
+        finite::check(&summary, "summary").map_err(|e| RunError::NonFinite(e.to_string()))?;
         Ok(Integrated {
-            summary: builder.finish(),
+            summary,
             driver_acc_m_s2: builder.take_driver_acc(),
             stats,
             output_rate_hz: self.params.output_rate_hz,

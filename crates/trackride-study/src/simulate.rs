@@ -1,5 +1,6 @@
 //! One run of a materialised case over one terrain seed, through the scenario crate's run
-//! path (statics, the scenario's equations, terrain, summary and the driver's comfort report).
+//! path (statics, the scenario's equations, terrain, summary and the driver's comfort report;
+//! a run that produces a non-finite number fails, naming it).
 
 use crate::inputs::Materialised;
 use trackride_comfort::report::ComfortReport;

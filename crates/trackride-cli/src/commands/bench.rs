@@ -6,6 +6,7 @@
 //! accuracy-versus-cost table; `--sweep N` runs N cases on one and on all cores.
 
 use crate::loading::{self, DEFAULT_SCENARIO, Loaded};
+use crate::run_dir::OutputFile;
 use crate::timeseries::TimeseriesCsv;
 use anyhow::{Result, anyhow};
 use serde_json::json;
@@ -233,7 +234,8 @@ fn time_variant(case: &Case, repeats: usize, naive: bool, with_csv: bool) -> Res
         let _ = trackride_comfort::report::vertical_comfort(&acc, case.params.output_rate_hz);
         post.push(t0.elapsed().as_secs_f64());
         if with_csv {
-            let mut w = TimeseriesCsv::create(&tmp, SeriesLayout::new(&case.prepared.vehicle))?;
+            let layout = SeriesLayout::new(&case.prepared.vehicle);
+            let mut w = TimeseriesCsv::create(OutputFile::create(&tmp)?, layout)?;
             let t0 = Instant::now();
             case.prepared
                 .run(&profiles.enveloped, &case.params, &mut w)
@@ -287,7 +289,8 @@ fn memory(case: &Case, a: &Args) -> Result<()> {
     let before = peak_rss_kib();
     let (road, terrain_kib) = phase_peak(|| case.terrain(case.seed()))?;
     let (_, run_kib) = phase_peak(|| {
-        let mut csv = TimeseriesCsv::create(&tmp, SeriesLayout::new(&case.prepared.vehicle))?;
+        let series = SeriesLayout::new(&case.prepared.vehicle);
+        let mut csv = TimeseriesCsv::create(OutputFile::create(&tmp)?, series)?;
         let layout = case.prepared.vehicle.layout;
         let mut b = SummaryBuilder::statistics_only(case.stats_from_s, g, layout);
         case.prepared

@@ -2,24 +2,25 @@
 //! Table-2 style summary.
 
 use crate::charts::{self, ChartChannels};
-use crate::files::{OutputDir, write_atomic};
+use crate::json_output;
 use crate::loading::{self, DEFAULT_SCENARIO};
+use crate::run_dir::RunDir;
 use crate::timeseries::TimeseriesCsv;
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Result, anyhow};
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
 use trackride_core::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
+use trackride_scenario::spec::ranges;
 use trackride_scenario::{ModelKind, ScenarioRun, SeriesLayout};
-use trackride_terrain::Roughness;
 use trackride_terrain::spec::{EnvelopeKind, EnvelopeSpec};
 
 #[derive(clap::Args)]
 pub struct Args {
     /// Scenario file (TOML); default: the paper's case A (examples/paper-case-a.toml, built in).
     scenario: Option<PathBuf>,
-    /// Output directory [default: out/<scenario name>].
+    /// Output directory, replaced whole by the run [default: out/<scenario name>].
     #[arg(long)]
     out: Option<PathBuf>,
     /// Print the summary as JSON.
@@ -72,12 +73,10 @@ enum EnvelopeArg {
     Disc,
 }
 
-fn positive(flag: &str, x: f64) -> Result<f64> {
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(anyhow!("{flag}: must be a positive number, got {x}"))
-    }
+/// An override within the range of the scenario key it replaces.
+fn in_range(flag: &str, range: trackride_terrain::Range, x: f64) -> Result<f64> {
+    trackride_scenario::spec::in_range(flag, range, x)
+        .map_err(|e| anyhow!("{}: {}", e.key, e.reason))
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -88,10 +87,10 @@ pub fn run(a: Args) -> Result<()> {
     let mut l = loading::scenario(&scenario_path)?;
     let sc = &mut l.scenario;
     if let Some(d) = a.duration {
-        sc.duration_s = positive("--duration", d)?;
+        sc.duration_s = in_range("--duration", ranges::DURATION_S, d)?;
     }
     if let Some(v) = a.speed_kmh {
-        sc.speed_m_s = positive("--speed-kmh", v)? * M_S_PER_KMH;
+        sc.speed_m_s = in_range("--speed-kmh", ranges::SPEED_KMH, v)? * M_S_PER_KMH;
     }
     if let Some(m) = a.model {
         sc.model = m.kind();
@@ -115,10 +114,6 @@ pub fn run(a: Args) -> Result<()> {
             .validate()
             .map_err(|e| anyhow!("--envelope: {}", e.reason))?;
     }
-    if let Some(file) = &a.terrain_file {
-        l.measured = Some(loading::measured_profile(file)?);
-        sc.terrain.roughness = Roughness::Measured { file: file.clone() };
-    }
     let name = if sc.name.is_empty() {
         scenario_path
             .file_stem()
@@ -131,6 +126,15 @@ pub fn run(a: Args) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&name));
+    l.scenario.check_run().map_err(|e| {
+        anyhow!(
+            "{} (with the command line's settings): {e}",
+            scenario_path.display()
+        )
+    })?;
+    if let Some(file) = &a.terrain_file {
+        l.use_terrain_file(file)?;
+    }
 
     let prepared = loading::prepare(&l.vehicle_path, l.vehicle.clone())?;
     // the comfort analysis' FFT plans, made on the idle second core while the terrain is
@@ -146,9 +150,9 @@ pub fn run(a: Args) -> Result<()> {
     let terrain_s = t_terrain.elapsed().as_secs_f64();
     let sc = &run.scenario;
     let stats_from = run.statistics_from_s;
-    let out = OutputDir::create(&out_path)?;
+    let out = RunDir::create(&out_path)?;
     let series = SeriesLayout::new(&run.prepared().vehicle);
-    let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"), series)?;
+    let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series)?;
     let mut channels = ChartChannels::default();
     let t_run = Instant::now();
     let result = {
@@ -167,7 +171,7 @@ pub fn run(a: Args) -> Result<()> {
     let output = integrated.assess();
     let (summary, comfort, stats) = (output.summary, output.comfort, output.stats);
     let post_s = t_post.elapsed().as_secs_f64();
-    csv.commit().context("writing timeseries.csv")?;
+    csv.commit()?;
 
     let method = sc.integrator.name();
     let step = match sc.integrator {
@@ -191,6 +195,7 @@ pub fn run(a: Args) -> Result<()> {
     obj.insert("speed_kmh".into(), json!(sc.speed_m_s / M_S_PER_KMH));
     obj.insert("seed".into(), json!(sc.terrain.seed));
     obj.insert("model".into(), json!(sc.model));
+    obj.insert("terrain".into(), l.terrain_description(&run.profiles));
     obj.insert("realtime_factor".into(), json!(realtime_factor));
     obj.insert(
         "wall_time_s".into(),
@@ -205,14 +210,14 @@ pub fn run(a: Args) -> Result<()> {
         json!({ "method": method, "settings": step, "steps": stats.integrator.steps,
                 "rejected_steps": stats.integrator.rejected, "rhs_evaluations": stats.integrator.rhs_evaluations }),
     );
-    let text = serde_json::to_string_pretty(&report)?;
+    let text = json_output::pretty(&report, &out.shown("summary.json"))?;
     let charts = if a.plots {
-        charts::write(&out.path, &name, &channels, sc.output_rate_hz, stats_from)?
+        charts::write(out.path(), &name, &channels, sc.output_rate_hz, stats_from)?
     } else {
         Vec::new()
     };
-    write_atomic(&out.join("summary.json"), text.as_bytes())?;
-    out.keep();
+    out.write("summary.json", text.as_bytes())?;
+    out.commit()?;
 
     if a.json {
         println!("{text}");
@@ -231,6 +236,9 @@ pub fn run(a: Args) -> Result<()> {
         stats_from,
         sc.terrain.ramp_m
     );
+    if let Some(how) = report["terrain"]["measured"].as_str() {
+        println!("terrain: measured profile, {how}");
+    }
     println!();
     println!("                                      peak          RMS");
     println!(
