@@ -1,4 +1,7 @@
-//! Numerical foundation of trackride's controllers (MODEL.md §10): the continuous algebraic
+//! trackride-control: controllers in the loop (MODEL.md §10). The laws (`laws`: skyhook,
+//! groundhook, hybrid, on-off skyhook, active skyhook, LQR state feedback), a law at chosen
+//! stations of a vehicle as the simulation runs it (`controller`), the LQR design on the
+//! linearised model (`design`), and their numerical foundation: the continuous algebraic
 //! Riccati equation, the continuous Lyapunov equation and the linear-quadratic regulator.
 //!
 //! Conventions: the plant is `ẋ = A x + B u`, the cost `J = ∫₀^∞ (xᵀQx + uᵀRu + 2xᵀNu) dt`,
@@ -21,8 +24,11 @@
 //! # Ok::<(), trackride_control::ControlError>(())
 //! ```
 
+pub mod controller;
 mod cost;
+pub mod design;
 mod error;
+pub mod laws;
 mod lqr;
 mod lyapunov;
 mod matrix_checks;
@@ -31,7 +37,9 @@ mod riccati;
 mod schur;
 mod small_sylvester;
 
+pub use controller::{Actuators, StationController};
 pub use cost::QuadraticCost;
+pub use design::{LqrDesign, LqrWeights, design_lqr};
 pub use error::{ControlError, NoSolutionReason, SchurError};
 pub use lqr::{LqrSolution, cost_matrix, lqr};
 pub use lyapunov::solve_continuous_lyapunov;

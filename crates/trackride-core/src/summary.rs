@@ -62,6 +62,9 @@ pub struct StationContacts {
     pub peak_contact_force_n: f64,
     /// Mean power the station's damper dissipates, W.
     pub damper_power_mean_w: f64,
+    /// RMS of the contact force's deviation from its static value over the static value (the
+    /// dynamic load a controller trades against); 0 when the static loads are not given.
+    pub dynamic_load_rms_ratio: f64,
 }
 
 /// Statistics of one run. Accelerations of the driver in g (the vehicle's g), pitch and roll
@@ -84,6 +87,15 @@ pub struct Summary {
     pub damper_power_mean_w: f64,
     /// Peak of the dampers' total power, W.
     pub damper_power_peak_w: f64,
+    /// RMS of the dampers' total power, W.
+    pub damper_power_rms_w: f64,
+    /// The power active actuators deliver together, F_a (v_s - v_w) summed, W: mean, RMS,
+    /// and peak of its magnitude (0 without actuators).
+    pub actuator_power_mean_w: f64,
+    pub actuator_power_rms_w: f64,
+    pub actuator_power_peak_w: f64,
+    /// The largest station's `dynamic_load_rms_ratio`.
+    pub dynamic_load_rms_ratio_max: f64,
     /// Statistics cover [statistics_from_s, duration_s].
     pub statistics_from_s: f64,
     pub duration_s: f64,
@@ -115,6 +127,11 @@ pub struct SummaryBuilder {
     damper_energy: Vec<f64>,
     damper_total: PeakRms,
     damper_sum: f64,
+    actuator_total: PeakRms,
+    actuator_sum: f64,
+    /// Static contact forces, N (for the dynamic load), and the sums of squared deviations.
+    static_load_n: Option<Vec<f64>>,
+    dynamic_load_sq: Vec<f64>,
     keep_history: bool,
     driver_acc_m_s2: Vec<f64>,
 }
@@ -145,9 +162,24 @@ impl SummaryBuilder {
             damper_energy: vec![0.0; n],
             damper_total: PeakRms::default(),
             damper_sum: 0.0,
+            actuator_total: PeakRms::default(),
+            actuator_sum: 0.0,
+            static_load_n: None,
+            dynamic_load_sq: vec![0.0; n],
             keep_history: true,
             driver_acc_m_s2: Vec::new(),
         }
+    }
+
+    /// With the static contact forces (N, one a station), for the dynamic-load statistics.
+    pub fn with_static_loads(mut self, loads: Vec<f64>) -> Self {
+        assert_eq!(
+            loads.len(),
+            self.layout.count(),
+            "one static load a station"
+        );
+        self.static_load_n = Some(loads);
+        self
     }
 
     /// Whether the sample at `t_s` is in the statistics window (and the driver record).
@@ -187,6 +219,15 @@ impl SummaryBuilder {
         std::mem::take(&mut self.driver_acc_m_s2)
     }
 
+    fn dynamic_load_ratio(&self, k: usize, n: u64) -> f64 {
+        match &self.static_load_n {
+            Some(loads) if n > 0 && loads[k] > 0.0 => {
+                (self.dynamic_load_sq[k] / n as f64).sqrt() / loads[k]
+            }
+            _ => 0.0,
+        }
+    }
+
     pub fn finish(&self) -> Summary {
         let n = self.n;
         let mean = |sum: f64| if n == 0 { 0.0 } else { sum / n as f64 };
@@ -212,6 +253,13 @@ impl SummaryBuilder {
             roll_rms_rad: self.roll.rms(n),
             damper_power_mean_w: mean(self.damper_sum),
             damper_power_peak_w: self.damper_total.peak,
+            damper_power_rms_w: self.damper_total.rms(n),
+            actuator_power_mean_w: mean(self.actuator_sum),
+            actuator_power_rms_w: self.actuator_total.rms(n),
+            actuator_power_peak_w: self.actuator_total.peak,
+            dynamic_load_rms_ratio_max: (0..self.layout.count())
+                .map(|k| self.dynamic_load_ratio(k, n))
+                .fold(0.0, f64::max),
             statistics_from_s: self.from_s,
             duration_s: self.last_t,
             samples: n,
@@ -227,6 +275,7 @@ impl SummaryBuilder {
                     lift_off_share: share(&self.lift[k]),
                     peak_contact_force_n: self.peak_force[k],
                     damper_power_mean_w: mean(self.damper_energy[k]),
+                    dynamic_load_rms_ratio: self.dynamic_load_ratio(k, n),
                 })
                 .collect(),
         }
@@ -268,6 +317,20 @@ impl Observer for SummaryBuilder {
         }
         self.damper_total.add(power);
         self.damper_sum += power;
+        let actuators: f64 = st.actuator_power_w().iter().sum();
+        self.actuator_total.add(actuators);
+        self.actuator_sum += actuators;
+        if let Some(loads) = &self.static_load_n {
+            for ((sq, f), n) in self
+                .dynamic_load_sq
+                .iter_mut()
+                .zip(st.contact_force_n())
+                .zip(loads)
+            {
+                let d = f - n;
+                *sq += d * d;
+            }
+        }
     }
 }
 

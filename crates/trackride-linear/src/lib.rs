@@ -9,5 +9,5 @@ pub mod modes;
 pub mod response;
 
 pub use error::LinearError;
-pub use linearise::{Linearisation, LinearisationParameters, linearise};
+pub use linearise::{Linearisation, LinearisationParameters, actuator_inputs, linearise};
 pub use modes::{ModalAnalysis, ModalInertia, Mode, modal_analysis};

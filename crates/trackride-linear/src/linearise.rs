@@ -5,6 +5,7 @@
 
 use crate::error::{LinearError, positive};
 use nalgebra::{DMatrix, DVector};
+use trackride_core::control::Actuation;
 use trackride_core::{Excitation, Formulation, StationRecords};
 
 /// Numerical settings of the linearisation.
@@ -141,6 +142,59 @@ pub fn linearise(
     })
 }
 
+/// How active forces at `stations` (MODEL.md §10: F_a up on the hull, down on the wheel)
+/// enter the linear model about static equilibrium: `B_u` = ∂ẏ/∂F_a (2 (3 + 2n) × m, the
+/// rows of the rates zero) and the driver's ∂a_driver/∂F_a (m). The model is linear in F_a
+/// (the force enters the arm equations alone, times L sin γ), so a central difference of
+/// 1 kN is exact to rounding.
+pub fn actuator_inputs(
+    f: &dyn Formulation,
+    stations: &[usize],
+) -> Result<(DMatrix<f64>, DVector<f64>), LinearError> {
+    let layout = f.layout();
+    let (n, dof) = (layout.count(), layout.dof());
+    if let Some(&k) = stations.iter().find(|&&k| k >= n) {
+        return Err(LinearError::Parameter {
+            field: "stations",
+            reason: format!("station index {k} is past the vehicle's {n} stations"),
+        });
+    }
+    let y = vec![0.0; 2 * dof];
+    let road = vec![0.0; n];
+    let eval = |k: usize, force: f64| -> Result<Vec<f64>, LinearError> {
+        let mut actuation = Actuation::passive(n);
+        actuation.set_force(k, force);
+        let input = Excitation {
+            actuation: Some(&actuation),
+            ..Excitation::road(&road)
+        };
+        let mut qdd = vec![0.0; dof];
+        let mut out = StationRecords::new(n);
+        f.accelerations(&y, &input, &mut qdd, &mut out)
+            .map_err(|e| {
+                LinearError::Linearisation(format!(
+                    "the gas of station {} is exhausted at static equilibrium ({:.1}°)",
+                    layout.id(e.station),
+                    e.arm_angle_rad.to_degrees()
+                ))
+            })?;
+        let a_d = f.driver_acceleration(&y, &qdd);
+        qdd.push(a_d);
+        Ok(qdd)
+    };
+    let h = 1e3;
+    let mut b = DMatrix::zeros(2 * dof, stations.len());
+    let mut d = DVector::zeros(stations.len());
+    for (j, &k) in stations.iter().enumerate() {
+        let (p, m) = (eval(k, h)?, eval(k, -h)?);
+        for i in 0..dof {
+            b[(dof + i, j)] = (p[i] - m[i]) / (2.0 * h);
+        }
+        d[j] = (p[dof] - m[dof]) / (2.0 * h);
+    }
+    Ok((b, d))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -173,5 +227,19 @@ mod tests {
         let scale = from_road.amax();
         assert!(scale > 1.0);
         assert!((from_road + from_state).amax() < 1e-6 * scale);
+    }
+
+    /// An active force pulls hull and wheel apart: at rest it accelerates its own arm towards
+    /// rebound (ψ̈ < 0 for F_a > 0, the wheel pushed down), the other arms only through the
+    /// hull's reaction.
+    #[test]
+    fn an_active_force_acts_on_its_arm() {
+        let p = Prepared::new(VehicleSpec::default().validate().unwrap()).unwrap();
+        let (b, d) = actuator_inputs(&p.model, &[0, 9]).unwrap();
+        assert_eq!((b.nrows(), b.ncols(), d.len()), (34, 2, 2));
+        assert!(b.rows(0, 17).iter().all(|x| *x == 0.0));
+        assert!(b[(17 + 3, 0)] < 0.0 && b[(17 + 3 + 9, 1)] < 0.0);
+        assert!(b[(17 + 3 + 1, 0)].abs() < 1e-1 * b[(17 + 3, 0)].abs());
+        assert!(actuator_inputs(&p.model, &[14]).is_err());
     }
 }

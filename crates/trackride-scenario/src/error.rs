@@ -10,6 +10,8 @@ pub enum RunError {
     Statics(#[from] StaticError),
     #[error(transparent)]
     Multibody(#[from] MultibodyError),
+    #[error(transparent)]
+    Control(#[from] crate::control::ControlError),
     #[error("terrain: {0}")]
     Terrain(#[from] TerrainError),
     #[error(

@@ -4,6 +4,7 @@
 //! which the command line, the studies, the ride-limit searches, the validation and the
 //! bindings all take.
 
+pub mod control;
 mod error;
 pub mod finite;
 pub mod model;

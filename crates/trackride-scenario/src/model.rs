@@ -3,6 +3,9 @@
 //! this factory builds.
 
 use crate::ModelKind;
+use crate::control::{Control, ControlError};
+use trackride_control::{LqrDesign, StationController};
+use trackride_core::control::Controller;
 use trackride_core::{Formulation, Observer, Prepared, RunParameters, RunStats, SimulationError};
 use trackride_multibody::{MultibodyError, MultibodyModel, MultibodyOptions};
 use trackride_terrain::Profile;
@@ -38,21 +41,43 @@ impl Equations {
     }
 }
 
-/// A vehicle in static equilibrium with the equations chosen to run it: what every run
-/// (a scenario, a sweep case, a ride-limit search) drives.
+/// A vehicle in static equilibrium with the equations chosen to run it and its controller,
+/// if it has one: what every run (a scenario, a sweep case, a ride-limit search) drives.
 #[derive(Clone, Debug)]
 pub struct VehicleModel {
     pub prepared: Prepared,
     pub equations: Equations,
+    pub controller: Option<StationController>,
+    /// The LQR design behind the controller, when its law is `lqr`, and its weights.
+    pub design: Option<LqrDesign>,
+    pub design_weights: Option<trackride_control::LqrWeights>,
 }
 
 impl VehicleModel {
+    /// The passive vehicle with the equations `kind` names.
     pub fn new(prepared: Prepared, kind: ModelKind) -> Result<VehicleModel, MultibodyError> {
         let equations = Equations::build(kind, &prepared)?;
         Ok(VehicleModel {
             prepared,
             equations,
+            controller: None,
+            design: None,
+            design_weights: None,
         })
+    }
+
+    /// The same vehicle under `control` (None: passive).
+    pub fn with_control(mut self, control: Option<&Control>) -> Result<VehicleModel, ControlError> {
+        let built = match control {
+            Some(c) => c.build(&self.prepared, self.equations.formulation(&self.prepared))?,
+            None => None,
+        };
+        (self.controller, self.design) = match built {
+            Some((c, d)) => (Some(c), d),
+            None => (None, None),
+        };
+        self.design_weights = self.design.as_ref().and(control.map(|c| c.weights));
+        Ok(self)
     }
 
     /// The formulation to run.
@@ -67,8 +92,9 @@ impl VehicleModel {
         params: &RunParameters,
         observer: &mut dyn Observer,
     ) -> Result<RunStats, SimulationError> {
-        trackride_core::simulate::run_formulation(
+        trackride_core::simulate::run_controlled(
             self.formulation(),
+            self.controller.as_ref().map(|c| c as &dyn Controller),
             &self.prepared.path,
             profile,
             params,

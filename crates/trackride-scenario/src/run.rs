@@ -98,7 +98,8 @@ impl ScenarioRun {
                 statistics_from_s,
             });
         }
-        let vehicle = VehicleModel::new(prepared, scenario.model)?;
+        let vehicle =
+            VehicleModel::new(prepared, scenario.model)?.with_control(scenario.control.as_ref())?;
         let prepared = &vehicle.prepared;
         let length = prepared.terrain_length_m(scenario.speed_m_s, scenario.duration_s);
         let profiles = scenario.terrain.build(length, measured)?;
@@ -126,10 +127,21 @@ impl ScenarioRun {
         &self.vehicle.prepared
     }
 
+    /// The static contact forces, N, one a station.
+    fn static_loads(&self) -> Vec<f64> {
+        self.prepared()
+            .statics
+            .stations
+            .iter()
+            .map(|s| s.wheel_load_n)
+            .collect()
+    }
+
     /// A summary builder for this run's statistics window (keeping the driver's record).
     pub fn summary_builder(&self) -> SummaryBuilder {
         let v = &self.prepared().vehicle;
         SummaryBuilder::new(self.statistics_from_s, v.gravity_m_s2, v.layout)
+            .with_static_loads(self.static_loads())
     }
 
     /// Length of the driver's record the comfort analysis of `scenario` on `prepared` will
@@ -159,7 +171,8 @@ impl ScenarioRun {
     ) -> Result<Integrated, RunError> {
         let v = &self.prepared().vehicle;
         let mut builder =
-            SummaryBuilder::statistics_only(self.statistics_from_s, v.gravity_m_s2, v.layout);
+            SummaryBuilder::statistics_only(self.statistics_from_s, v.gravity_m_s2, v.layout)
+                .with_static_loads(self.static_loads());
         self.run_with(&mut builder, observer)
     }
 

@@ -4,8 +4,12 @@
 //! `pad_force_<id>_n` and `road_<id>_m` for every station, `gas_pressure_<id>_bar` for the
 //! stations with a hydro-gas unit, `bar_torque_<id>_n_m` for those with a torsion bar, and
 //! `damper_power_<id>_w` for every station (the columns of the paper's tank come first, in the
-//! order they have always had).
+//! order they have always had). Under a controller (MODEL.md §10), the controlled stations add
+//! `damping_<id>_n_s_per_m` (a semi-active damper's applied coefficient) or
+//! `actuator_force_<id>_n` and `actuator_power_<id>_w` (an active actuator's force and the
+//! power it delivers).
 
+use trackride_control::StationController;
 use trackride_core::Sample;
 use trackride_core::suspension::Spring;
 use trackride_core::units::PA_PER_BAR;
@@ -32,6 +36,9 @@ pub struct SeriesLayout {
     /// Stations with a hydro-gas unit, and with a torsion bar.
     gas: Vec<usize>,
     bar: Vec<usize>,
+    /// Controlled stations with a semi-active damper, and with an actuator.
+    semi_active: Vec<usize>,
+    active: Vec<usize>,
 }
 
 impl SeriesLayout {
@@ -60,7 +67,39 @@ impl SeriesLayout {
                     .map(|&k| format!("{what}_{}_{unit}", ids[k])),
             );
         }
-        SeriesLayout { names, gas, bar }
+        SeriesLayout {
+            names,
+            gas,
+            bar,
+            semi_active: Vec::new(),
+            active: Vec::new(),
+        }
+    }
+
+    /// The columns of `v` under `controller`.
+    pub fn with_control(v: &Vehicle, controller: Option<&StationController>) -> SeriesLayout {
+        let mut layout = SeriesLayout::new(v);
+        let Some(c) = controller else {
+            return layout;
+        };
+        let stations: Vec<usize> = c.stations().collect();
+        let id = |k: usize| v.stations[k].id.to_string();
+        if c.law().is_active() {
+            for (what, unit) in [("actuator_force", "n"), ("actuator_power", "w")] {
+                layout
+                    .names
+                    .extend(stations.iter().map(|&k| format!("{what}_{}_{unit}", id(k))));
+            }
+            layout.active = stations;
+        } else {
+            layout.names.extend(
+                stations
+                    .iter()
+                    .map(|&k| format!("damping_{}_n_s_per_m", id(k))),
+            );
+            layout.semi_active = stations;
+        }
+        layout
     }
 
     /// Column names, in order.
@@ -102,6 +141,11 @@ impl SeriesLayout {
         let torque = st.spring_torque_n_m();
         out.extend(self.bar.iter().map(|&k| torque[k]));
         out.extend_from_slice(st.damper_power_w());
+        let applied = st.applied_damping_n_s_per_m();
+        out.extend(self.semi_active.iter().map(|&k| applied[k]));
+        let (force, power) = (st.actuator_force_n(), st.actuator_power_w());
+        out.extend(self.active.iter().map(|&k| force[k]));
+        out.extend(self.active.iter().map(|&k| power[k]));
     }
 }
 

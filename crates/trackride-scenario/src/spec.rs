@@ -64,6 +64,9 @@ pub struct ScenarioSpec {
     pub integrator: IntegratorSpec,
     #[serde(default)]
     pub output: OutputSpec,
+    /// A controller at the stations (MODEL.md §10); absent: the passive vehicle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<crate::control::ControlSpec>,
 }
 
 /// The formulation of the equations of motion.
@@ -196,6 +199,8 @@ pub struct Scenario {
     pub output_rate_hz: f64,
     /// Most output samples the run may write (`output.max_samples`).
     pub max_output_samples: u64,
+    /// The controller, if any (validated, not yet built for a vehicle).
+    pub control: Option<crate::control::Control>,
 }
 
 impl Scenario {
@@ -333,6 +338,12 @@ impl ScenarioSpec {
             integrator,
             output_rate_hz: rate,
             max_output_samples: max_samples,
+            control: match &self.control {
+                Some(c) => {
+                    Some(c.validate()?).filter(|c| c.law != crate::control::LawKind::Passive)
+                }
+                None => None,
+            },
         };
         scenario.check_run()?;
         Ok(scenario)

@@ -151,7 +151,8 @@ pub fn run(a: Args) -> Result<()> {
     let sc = &run.scenario;
     let stats_from = run.statistics_from_s;
     let out = RunDir::create(&out_path)?;
-    let series = SeriesLayout::new(&run.prepared().vehicle);
+    let series =
+        SeriesLayout::with_control(&run.prepared().vehicle, run.vehicle.controller.as_ref());
     let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series)?;
     let mut channels = ChartChannels::default();
     let t_run = Instant::now();
@@ -196,6 +197,10 @@ pub fn run(a: Args) -> Result<()> {
     obj.insert("seed".into(), json!(sc.terrain.seed));
     obj.insert("model".into(), json!(sc.model));
     obj.insert("terrain".into(), l.terrain_description(&run.profiles));
+    let control = trackride_scenario::control::ControlReport::of(&run.vehicle);
+    if let Some(c) = &control {
+        obj.insert("control".into(), serde_json::to_value(c)?);
+    }
     obj.insert("realtime_factor".into(), json!(realtime_factor));
     obj.insert(
         "wall_time_s".into(),
@@ -259,6 +264,50 @@ pub fn run(a: Args) -> Result<()> {
         s.bounce_rms_m * 1e3
     );
     println!();
+    if let Some(c) = &control {
+        println!(
+            "  control: {} at {} station{}",
+            c.law,
+            c.stations.len(),
+            if c.stations.len() == 1 { "" } else { "s" }
+        );
+        println!(
+            "    dampers dissipate {:.0} W mean, {:.0} W RMS, {:.0} W peak",
+            s.damper_power_mean_w, s.damper_power_rms_w, s.damper_power_peak_w
+        );
+        if c.force_max_n > 0.0 {
+            println!(
+                "    actuators deliver {:.0} W mean, {:.0} W RMS, {:.0} W peak",
+                s.actuator_power_mean_w, s.actuator_power_rms_w, s.actuator_power_peak_w
+            );
+        }
+        let bump: u64 = s.stations.iter().map(|c| c.bump_stop_count).sum();
+        println!(
+            "    bump-stop contacts {bump}; dynamic pad load RMS up to {:.0} % of the static load",
+            100.0 * s.dynamic_load_rms_ratio_max
+        );
+        if let Some(lqr) = &c.lqr {
+            println!("    LQR closed-loop hull modes (linear model; open loop in brackets):");
+            for m in lqr
+                .closed_loop_modes
+                .iter()
+                .filter(|m| m.label.starts_with("hull"))
+            {
+                let open = lqr.open_loop_modes.iter().find(|o| o.label == m.label);
+                match open {
+                    Some(o) => println!(
+                        "      {:<14} {:.3} Hz ζ {:.3}  ({:.3} Hz ζ {:.3})",
+                        m.label, m.frequency_hz, m.damping_ratio, o.frequency_hz, o.damping_ratio
+                    ),
+                    None => println!(
+                        "      {:<14} {:.3} Hz ζ {:.3}",
+                        m.label, m.frequency_hz, m.damping_ratio
+                    ),
+                }
+            }
+        }
+        println!();
+    }
     let any = s
         .stations
         .iter()
