@@ -3,6 +3,7 @@
 //! so the mesh, the tick labels and every drawn element share one mapping.
 
 use std::ops::Range;
+use std::sync::Arc;
 
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
 
@@ -21,6 +22,8 @@ pub(crate) struct Axis {
     hi: f64,
     /// Upper bound on labelled ticks, so the labels and the mesh agree on the tick step.
     max_labels: usize,
+    /// Names of the categories at 0, 1, 2, … on a categorical axis (None: a numeric axis).
+    categories: Option<Arc<[String]>>,
 }
 
 /// Labelled ticks on an axis unless [`Axis::with_max_labels`] says otherwise.
@@ -37,6 +40,17 @@ impl Axis {
             lo,
             hi,
             max_labels: DEFAULT_MAX_LABELS,
+            categories: None,
+        }
+    }
+
+    /// A categorical axis: category `k` sits at `k`, with half a slot of room at either end,
+    /// and its tick is labelled with its name.
+    pub(crate) fn categories(names: &[&str]) -> Self {
+        let n = names.len().max(1) as f64;
+        Self {
+            categories: Some(names.iter().map(|s| s.to_string()).collect()),
+            ..Self::exact(Scale::Linear, -0.5, n - 0.5)
         }
     }
 
@@ -71,6 +85,11 @@ impl Axis {
                 Self::exact(scale, snap_down_125(lo), snap_up_125(hi))
             }
         }
+    }
+
+    /// The number of categories of a categorical axis.
+    pub(crate) fn category_count(&self) -> Option<usize> {
+        self.categories.as_ref().map(|c| c.len())
     }
 
     pub(crate) fn lo(&self) -> f64 {
@@ -117,6 +136,11 @@ impl Axis {
     /// Labelled tick positions.
     pub(crate) fn major_ticks(&self) -> Vec<f64> {
         let max_count = self.max_labels;
+        if let Some(names) = &self.categories {
+            // every category when they fit, else every second, third, … from the first
+            let every = names.len().div_ceil(max_count).max(1);
+            return (0..names.len()).step_by(every).map(|k| k as f64).collect();
+        }
         match self.scale {
             Scale::Linear => self.linear_multiples(self.linear_step()),
             Scale::Log10 => {
@@ -138,6 +162,9 @@ impl Axis {
 
     /// Unlabelled grid positions (a superset of the major ones), at most `max_count`.
     pub(crate) fn minor_ticks(&self, max_count: usize) -> Vec<f64> {
+        if let Some(names) = &self.categories {
+            return (0..names.len()).map(|k| k as f64).collect();
+        }
         match self.scale {
             Scale::Linear => {
                 let major = self.linear_step();
@@ -191,6 +218,14 @@ impl Axis {
     /// The tick label for `v`: decimals follow the tick step on a linear axis; a log axis
     /// within 0.001…10⁵ has plain numbers, a wider one powers of ten throughout.
     pub(crate) fn label(&self, v: f64) -> String {
+        if let Some(names) = &self.categories {
+            let k = v.round();
+            return if (v - k).abs() < 1e-6 && k >= 0.0 && (k as usize) < names.len() {
+                names[k as usize].clone()
+            } else {
+                String::new()
+            };
+        }
         match self.scale {
             Scale::Linear => {
                 let step = self.linear_step();
@@ -456,6 +491,21 @@ mod tests {
         assert_eq!((exact.lo(), exact.hi()), (0.2, 5.0));
         let constant = Axis::fit(Scale::Linear, 4.0, 4.0, 0.05);
         assert!(constant.lo() < 4.0 && constant.hi() > 4.0);
+    }
+
+    #[test]
+    fn a_categorical_axis_labels_each_slot_with_its_name() {
+        let axis = Axis::categories(&["A", "B", "C"]);
+        assert_eq!((axis.lo(), axis.hi()), (-0.5, 2.5));
+        assert_eq!(axis.major_ticks(), vec![0.0, 1.0, 2.0]);
+        let labels: Vec<_> = axis.major_ticks().iter().map(|t| axis.label(*t)).collect();
+        assert_eq!(labels, ["A", "B", "C"]);
+        assert_eq!(axis.label(0.5), "");
+        let names: Vec<String> = (1..=14).map(|k| format!("S{k}")).collect();
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        let crowded = Axis::categories(&names).with_max_labels(5);
+        assert_eq!(crowded.major_ticks(), vec![0.0, 3.0, 6.0, 9.0, 12.0]);
+        assert_eq!(crowded.minor_ticks(100).len(), 14);
     }
 
     #[test]

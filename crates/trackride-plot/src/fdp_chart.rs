@@ -23,7 +23,7 @@ use crate::style::{
     CURVE_LABEL_FONT_PX, FDP_CANVAS_PX, LINE_PX, MARKER_PX, REFERENCE_COLOUR, series_colour, text,
 };
 use crate::trace::{line_runs, visible_points};
-use crate::{ChartFormat, PlotError};
+use crate::{ChartTarget, PlotError};
 
 /// One one-third-octave spectrum and its FDP verdict (as `trackride_comfort::fdp::exposure`
 /// gives it: 24 h means "24 h or more", 1 min "1 min or less").
@@ -53,8 +53,14 @@ const RING_PX: i32 = 9;
 /// labelled with its duration, and each spectrum (markers and line) over them; the legend
 /// states each verdict, e.g. "driver, case A: FDP exposure 23.1 h (limiting band 5.0 Hz)", and
 /// a ring marks the limiting band.
-pub fn fdp_chart(path: &Path, title: &str, spectra: &[FdpSpectrum]) -> Result<(), PlotError> {
-    let format = ChartFormat::from_path(path)?;
+pub fn fdp_chart<'a>(
+    target: impl Into<ChartTarget<'a>>,
+    title: &str,
+    spectra: &[FdpSpectrum],
+) -> Result<(), PlotError> {
+    let target = target.into();
+    let path = &target.error_path();
+    target.format()?;
     if spectra.is_empty() {
         return Err(PlotError::NoSeries {
             path: path.to_path_buf(),
@@ -90,7 +96,7 @@ pub fn fdp_chart(path: &Path, title: &str, spectra: &[FdpSpectrum]) -> Result<()
         x_axis: Axis::exact(Scale::Log10, F_MIN_HZ, F_MAX_HZ),
         y_axis: Axis::fit(Scale::Log10, y_lo, spec_hi.max(curve_hi), 0.03),
     };
-    write_chart(path, format, &chart)
+    write_chart(target, &chart)
 }
 
 fn validate(path: &Path, index: usize, s: &FdpSpectrum) -> Result<(), PlotError> {

@@ -142,7 +142,11 @@ fn fit_x_labels<DB: DrawingBackend>(
     axis: Axis,
     plot_width: u32,
 ) -> Axis {
-    let mut max_labels = (plot_width / 70).max(2) as usize;
+    // a categorical axis tries to name every category first
+    let mut max_labels = axis
+        .category_count()
+        .unwrap_or((plot_width / 70) as usize)
+        .max(2);
     loop {
         let candidate = axis.clone().with_max_labels(max_labels);
         let ticks = candidate.major_ticks();

@@ -3,9 +3,9 @@
 
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
-use plotters::element::{Circle, PathElement};
+use plotters::element::{Circle, PathElement, Rectangle};
 use plotters::prelude::DrawingBackend;
-use plotters::style::Color;
+use plotters::style::{Color, RGBColor};
 
 use crate::axis::Axis;
 use crate::clip::clip_polyline;
@@ -31,7 +31,17 @@ pub(crate) struct LineChart<'a> {
     pub(crate) y_axis: Axis,
     pub(crate) curves: Vec<Curve<'a>>,
     pub(crate) markers: bool,
+    /// A shaded span of x (drawn behind the data) with its legend text.
+    pub(crate) shade: Option<(f64, f64, &'a str)>,
 }
+
+/// Colour of a shaded span and its opacity (the grid shows through), and the same shade on
+/// white for the legend swatch: 255 - 0.16 × (255 - 110) = 232.
+const SHADE_COLOUR: RGBColor = RGBColor(110, 110, 110);
+const SHADE_ALPHA: f64 = 0.16;
+const SHADE_ON_WHITE: RGBColor = RGBColor(232, 232, 232);
+/// Height of the shaded span's legend swatch.
+const SHADE_SWATCH_PX: u32 = 12;
 
 /// Half-width of an error bar's caps.
 const CAP_PX: f64 = 5.0;
@@ -46,7 +56,7 @@ impl Chart for LineChart<'_> {
         root: &DrawingArea<DB, Shift>,
         joins: Joins,
     ) -> DrawResult<DB> {
-        let legend = self
+        let mut legend: Vec<LegendEntry> = self
             .curves
             .iter()
             .enumerate()
@@ -57,6 +67,14 @@ impl Chart for LineChart<'_> {
                 marker: self.markers,
             })
             .collect();
+        if let Some((_, _, label)) = self.shade {
+            legend.push(LegendEntry {
+                text: label.to_string(),
+                colour: SHADE_ON_WHITE,
+                line_px: SHADE_SWATCH_PX,
+                marker: false,
+            });
+        }
         let frame = Frame {
             title: self.title,
             x_label: self.x_label,
@@ -67,6 +85,15 @@ impl Chart for LineChart<'_> {
             right_margin_px: 0,
         };
         frame.draw(root, |plot| {
+            if let Some((from, to, _)) = self.shade {
+                let (lo, hi) = (from.max(self.x_axis.lo()), to.min(self.x_axis.hi()));
+                if hi > lo {
+                    plot.draw_series(std::iter::once(Rectangle::new(
+                        [(lo, self.y_axis.lo()), (hi, self.y_axis.hi())],
+                        SHADE_COLOUR.mix(SHADE_ALPHA).filled(),
+                    )))?;
+                }
+            }
             for (i, curve) in self.curves.iter().enumerate() {
                 self.draw_curve(plot, curve, i, joins)?;
             }

@@ -1,5 +1,6 @@
-//! Writing a chart file atomically: render into a temporary file in the target's directory,
-//! then rename it over the target, so a failure never leaves a half-written chart.
+//! Writing a chart: a file atomically (render into a temporary file in the target's directory,
+//! then rename it over the target, so a failure never leaves a half-written chart), or an SVG
+//! document into memory.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -12,6 +13,7 @@ use tempfile::NamedTempFile;
 
 use crate::frame::DrawResult;
 use crate::stroke::Joins;
+use crate::target::{ChartTarget, scalable};
 use crate::{ChartFormat, PlotError, font};
 
 /// A validated chart, ready to draw on any plotters backend.
@@ -25,13 +27,31 @@ pub(crate) trait Chart {
     ) -> DrawResult<DB>;
 }
 
-/// Renders `chart` to `path` in `format`.
-pub(crate) fn write_chart(
-    path: &Path,
-    format: ChartFormat,
-    chart: &impl Chart,
-) -> Result<(), PlotError> {
-    font::ensure_registered().map_err(|reason| render_error(path, reason))?;
+/// Renders `chart` to `target`.
+pub(crate) fn write_chart(target: ChartTarget, chart: &impl Chart) -> Result<(), PlotError> {
+    let path = target.error_path();
+    let format = target.format()?;
+    font::ensure_registered().map_err(|reason| render_error(&path, reason))?;
+    match target {
+        ChartTarget::Svg { out, .. } => {
+            let svg = render_svg(&path, chart)?;
+            *out = scalable(&svg, chart.canvas_px());
+            Ok(())
+        }
+        ChartTarget::File(path) => write_file(path, format, chart),
+    }
+}
+
+fn render_svg(path: &Path, chart: &impl Chart) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, chart.canvas_px()).into_drawing_area();
+        draw_on(&root, chart, Joins::Native).map_err(|reason| render_error(path, reason))?;
+    }
+    Ok(svg)
+}
+
+fn write_file(path: &Path, format: ChartFormat, chart: &impl Chart) -> Result<(), PlotError> {
     let temp = temporary_beside(path, format)?;
     match format {
         ChartFormat::Png => {
@@ -40,12 +60,7 @@ pub(crate) fn write_chart(
                 .map_err(|reason| render_error(path, reason))?;
         }
         ChartFormat::Svg => {
-            let mut svg = String::new();
-            {
-                let root = SVGBackend::with_string(&mut svg, chart.canvas_px()).into_drawing_area();
-                draw_on(&root, chart, Joins::Native)
-                    .map_err(|reason| render_error(path, reason))?;
-            }
+            let svg = render_svg(path, chart)?;
             let mut file = temp.as_file();
             file.write_all(svg.as_bytes())
                 .and_then(|()| file.flush())

@@ -1,12 +1,10 @@
 //! Power spectral densities on log-log axes.
 
-use std::path::Path;
-
 use crate::axis::{Axis, Scale};
 use crate::line_chart::{Curve, LineChart};
 use crate::output::write_chart;
 use crate::series::{Series, check_shapes, joint_bounds};
-use crate::{ChartFormat, PlotError};
+use crate::{ChartTarget, PlotError};
 
 /// Decades shown below the highest value: a simulated PSD can fall to 10⁻³⁰ above its
 /// filters, which would squash everything of interest into the top of the chart.
@@ -15,14 +13,16 @@ const MAX_DECADES_BELOW_PEAK: f64 = 12.0;
 /// Log-log PSD chart, "frequency (Hz)" against `y_label` (e.g. "PSD ((m/s²)²/Hz)"), over
 /// `f_range_hz = (lowest, highest)`. Non-positive values cannot be shown on log axes and are
 /// skipped (breaking the line); so are points outside the range.
-pub fn psd(
-    path: &Path,
+pub fn psd<'a>(
+    target: impl Into<ChartTarget<'a>>,
     title: &str,
     y_label: &str,
     f_range_hz: (f64, f64),
     series: &[Series],
 ) -> Result<(), PlotError> {
-    let format = ChartFormat::from_path(path)?;
+    let target = target.into();
+    let path = &target.error_path();
+    target.format()?;
     let (f_lo, f_hi) = f_range_hz;
     if !(f_lo.is_finite() && f_hi.is_finite() && f_lo > 0.0 && f_hi > f_lo) {
         return Err(PlotError::InvalidParameter {
@@ -58,6 +58,7 @@ pub fn psd(
             })
             .collect(),
         markers: false,
+        shade: None,
     };
-    write_chart(path, format, &chart)
+    write_chart(target, &chart)
 }

@@ -1,20 +1,18 @@
 //! Metric-against-parameter charts for studies: line and markers, optional error bars.
 
-use std::path::Path;
-
 use crate::axis::{Axis, Scale};
 use crate::line_chart::{Curve, LineChart};
 use crate::output::write_chart;
 use crate::series::{Series, SpreadSeries, bounds, check_pair, check_shapes, merge};
-use crate::{ChartFormat, PlotError};
+use crate::{ChartTarget, PlotError};
 
 /// Fraction of each axis span (in decades on a log axis) added around the data.
 const PAD: f64 = 0.05;
 
 /// Line-and-marker chart of `y` against `x`, each axis linear or base-10 log. Points a log
 /// axis cannot show (non-positive) are skipped.
-pub fn xy_chart(
-    path: &Path,
+pub fn xy_chart<'a>(
+    target: impl Into<ChartTarget<'a>>,
     title: &str,
     x_label: &str,
     y_label: &str,
@@ -22,7 +20,9 @@ pub fn xy_chart(
     log_x: bool,
     log_y: bool,
 ) -> Result<(), PlotError> {
-    let format = ChartFormat::from_path(path)?;
+    let target = target.into();
+    let path = &target.error_path();
+    target.format()?;
     check_shapes(path, series)?;
     let curves = series
         .iter()
@@ -31,19 +31,12 @@ pub fn xy_chart(
             spread: None,
         })
         .collect();
-    draw_xy(
-        path,
-        format,
-        title,
-        (x_label, y_label),
-        curves,
-        (log_x, log_y),
-    )
+    draw_xy(target, title, (x_label, y_label), curves, (log_x, log_y))
 }
 
 /// As [`xy_chart`], with an error bar `y[i] ± spread[i]` at every point.
-pub fn xy_chart_with_spread(
-    path: &Path,
+pub fn xy_chart_with_spread<'a>(
+    target: impl Into<ChartTarget<'a>>,
     title: &str,
     x_label: &str,
     y_label: &str,
@@ -51,7 +44,9 @@ pub fn xy_chart_with_spread(
     log_x: bool,
     log_y: bool,
 ) -> Result<(), PlotError> {
-    let format = ChartFormat::from_path(path)?;
+    let target = target.into();
+    let path = &target.error_path();
+    target.format()?;
     let plain: Vec<Series> = series.iter().map(|s| s.series).collect();
     check_shapes(path, &plain)?;
     for s in series {
@@ -76,14 +71,7 @@ pub fn xy_chart_with_spread(
             spread: Some(s.spread),
         })
         .collect();
-    draw_xy(
-        path,
-        format,
-        title,
-        (x_label, y_label),
-        curves,
-        (log_x, log_y),
-    )
+    draw_xy(target, title, (x_label, y_label), curves, (log_x, log_y))
 }
 
 fn scale(log: bool) -> Scale {
@@ -91,13 +79,13 @@ fn scale(log: bool) -> Scale {
 }
 
 fn draw_xy(
-    path: &Path,
-    format: ChartFormat,
+    target: ChartTarget,
     title: &str,
     (x_label, y_label): (&str, &str),
     curves: Vec<Curve>,
     (log_x, log_y): (bool, bool),
 ) -> Result<(), PlotError> {
+    let path = &target.error_path();
     let (x_scale, y_scale) = (scale(log_x), scale(log_y));
     let accept = |s: Scale, v: f64| v.is_finite() && (s == Scale::Linear || v > 0.0);
     let (mut x_all, mut y_all) = (None, None);
@@ -148,6 +136,7 @@ fn draw_xy(
         y_axis: Axis::fit(y_scale, y_lo, y_hi, PAD),
         curves,
         markers: true,
+        shade: None,
     };
-    write_chart(path, format, &chart)
+    write_chart(target, &chart)
 }
