@@ -12,6 +12,7 @@ pub mod calibrate;
 pub mod charts;
 pub mod error;
 pub mod inputs;
+pub mod layout;
 pub mod metrics;
 pub mod nelder_mead;
 pub mod paper;
@@ -25,6 +26,7 @@ pub mod sweep;
 
 pub use error::StudyError;
 pub use inputs::{BaseInputs, Materialised, Reader, read_file};
+pub use layout::StudyLayout;
 pub use param_path::{FileKind, ParamPath};
 pub use plan::{Case, Parameter, Study};
 pub use progress::ProgressMode;

@@ -33,6 +33,84 @@ pub const METRICS: &[&str] = &[
     "absorbed_power_w",
 ];
 
+/// What each metric is and its unit, in `METRICS` order: chart axis titles and report tables.
+pub const METRIC_INFO: &[(&str, &str, &str)] = &[
+    (
+        "driver_acc_peak_g",
+        "driver vertical acceleration, peak",
+        "g",
+    ),
+    ("driver_acc_rms_g", "driver vertical acceleration, RMS", "g"),
+    ("pitch_acc_peak", "pitch acceleration, peak", "rad/s²"),
+    ("pitch_acc_rms", "pitch acceleration, RMS", "rad/s²"),
+    ("roll_acc_peak", "roll acceleration, peak", "rad/s²"),
+    ("roll_acc_rms", "roll acceleration, RMS", "rad/s²"),
+    (
+        "bounce_acc_rms_m_s2",
+        "bounce acceleration at the CG, RMS",
+        "m/s²",
+    ),
+    ("bounce_rms_m", "bounce at the CG, RMS", "m"),
+    ("bounce_peak_m", "bounce at the CG, peak", "m"),
+    (
+        "driver_displacement_rms_m",
+        "driver vertical displacement, RMS",
+        "m",
+    ),
+    ("pitch_rms_rad", "pitch angle, RMS", "rad"),
+    ("roll_rms_rad", "roll angle, RMS", "rad"),
+    (
+        "lift_off_share_max",
+        "largest share of time a wheel is off the ground",
+        "share, 0-1",
+    ),
+    (
+        "bump_stop_count",
+        "bump-stop contacts, all stations",
+        "count",
+    ),
+    (
+        "rebound_stop_count",
+        "rebound-stop contacts, all stations",
+        "count",
+    ),
+    ("peak_contact_force_n", "largest wheel contact force", "N"),
+    ("aw_wk_m_s2", "ISO 2631-1 weighted RMS a_w (Wk)", "m/s²"),
+    ("vdv_m_s1_75", "vibration dose value (Wk)", "m/s¹·⁷⁵"),
+    (
+        "mtvv_m_s2",
+        "maximum transient vibration value (Wk)",
+        "m/s²",
+    ),
+    ("crest_factor", "crest factor (Wk)", "ratio"),
+    (
+        "fdp_exposure_hours",
+        "fatigue-decreased proficiency time",
+        "h",
+    ),
+    ("exposure_limit_hours", "exposure limit", "h"),
+    ("reduced_comfort_hours", "reduced comfort boundary", "h"),
+    ("absorbed_power_w", "absorbed power", "W"),
+];
+
+/// The description and unit of a metric (its name and "" for an unknown one).
+pub fn metric_info(name: &str) -> (&str, &'static str) {
+    METRIC_INFO
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map_or((name, ""), |(_, label, unit)| (*label, *unit))
+}
+
+/// Axis title of a metric: "driver vertical acceleration, RMS (g)".
+pub fn metric_axis_title(name: &str) -> String {
+    let (label, unit) = metric_info(name);
+    if unit.is_empty() {
+        label.to_string()
+    } else {
+        format!("{label} ({unit})")
+    }
+}
+
 /// Index of a metric name, or a message listing the names.
 pub fn metric_index(name: &str) -> Result<usize, String> {
     METRICS.iter().position(|m| *m == name).ok_or_else(|| {
@@ -109,6 +187,19 @@ mod tests {
         assert!((s - (5.0f64 / 3.0).sqrt()).abs() < 1e-15);
         assert_eq!(mean_std(&[7.0]), (7.0, 0.0));
         assert!(mean_std(&[]).0.is_nan());
+    }
+
+    #[test]
+    fn every_metric_has_a_description_and_a_unit() {
+        assert_eq!(METRIC_INFO.len(), METRICS.len());
+        for (m, (name, label, unit)) in METRICS.iter().zip(METRIC_INFO) {
+            assert_eq!(m, name, "METRIC_INFO follows METRICS");
+            assert!(!label.is_empty() && !unit.is_empty(), "{m}");
+        }
+        assert_eq!(
+            metric_axis_title("driver_acc_rms_g"),
+            "driver vertical acceleration, RMS (g)"
+        );
     }
 
     #[test]

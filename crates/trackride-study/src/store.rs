@@ -301,3 +301,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StudyError> {
     std::fs::write(&tmp, bytes).map_err(write_err(&tmp))?;
     std::fs::rename(&tmp, path).map_err(write_err(path))
 }
+
+/// The rows of a finished study's `results.jsonl` in `dir`, as stored (in case, seed order once
+/// the study completed); a line that does not parse is skipped, as [`Store::open`] does.
+pub fn read_rows(dir: &Path) -> Result<Vec<Row>, StudyError> {
+    let path = dir.join(JSONL);
+    let text = std::fs::read_to_string(&path).map_err(|source| StudyError::Read {
+        path: path.clone(),
+        source,
+    })?;
+    Ok(text
+        .lines()
+        .filter_map(|l| serde_json::from_str::<Row>(l).ok())
+        .collect())
+}

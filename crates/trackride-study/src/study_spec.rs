@@ -1,6 +1,6 @@
 //! The study file as written in TOML (`examples/study-*.toml`).
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
 /// `[[parameter]]` entries combined as a cartesian product or zipped, each case run over
@@ -27,7 +27,7 @@ pub struct StudySpec {
     pub charts: Option<Vec<String>>,
 }
 
-#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
 pub enum Combine {
     /// Every combination of the parameters' levels.

@@ -143,9 +143,11 @@ pub fn sweep(
     let rows = store.sorted_rows(study);
     if complete {
         store.close(study)?;
-        charts::write_case_table(study, &rows, out_dir)?;
+        let layout = study.layout();
+        layout.write(out_dir)?;
+        charts::write_case_table(&layout, &rows, out_dir)?;
         if options.charts {
-            charts::write_charts(study, &rows, out_dir)?;
+            charts::write_charts(&layout, &rows, out_dir)?;
         }
     }
     let failed = rows.iter().filter(|r| r.status != "ok").count();
