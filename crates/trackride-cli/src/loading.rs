@@ -1,5 +1,6 @@
 //! From file names to validated library objects: the scenario, its vehicle, its measured
-//! terrain. The paper's case A is built in, so `trackride simulate` runs from anywhere.
+//! terrain. The paper's example files are built in, so `trackride simulate` (the calibrated
+//! case A) and `trackride paper` run from any directory.
 
 use crate::files::Input;
 use anyhow::{Context, Result, anyhow};
@@ -8,8 +9,24 @@ use trackride_core::vehicle::{Vehicle, VehicleSpec};
 use trackride_core::{Prepared, Scenario, ScenarioSpec};
 use trackride_terrain::Profile;
 
-/// The built-in copies of the shipped paper examples.
+/// The built-in copies of the shipped paper examples, by file name.
 const BUILT_IN: &[(&str, &str)] = &[
+    (
+        "paper-calibrated-case-a.toml",
+        include_str!("../../../examples/paper-calibrated-case-a.toml"),
+    ),
+    (
+        "paper-calibrated-case-b.toml",
+        include_str!("../../../examples/paper-calibrated-case-b.toml"),
+    ),
+    (
+        "paper-calibrated-a.toml",
+        include_str!("../../../examples/paper-calibrated-a.toml"),
+    ),
+    (
+        "paper-calibrated-b.toml",
+        include_str!("../../../examples/paper-calibrated-b.toml"),
+    ),
     (
         "paper-case-a.toml",
         include_str!("../../../examples/paper-case-a.toml"),
@@ -26,26 +43,44 @@ const BUILT_IN: &[(&str, &str)] = &[
         "paper-vehicle-b.toml",
         include_str!("../../../examples/paper-vehicle-b.toml"),
     ),
+    (
+        "calibration-paper.toml",
+        include_str!("../../../examples/calibration-paper.toml"),
+    ),
 ];
 
-/// The scenario run when none is given.
-pub const DEFAULT_SCENARIO: &str = "examples/paper-case-a.toml";
+/// The scenario run when none is given: the paper's case A as its Table 2 reports it (the
+/// calibrated road, docs/CALIBRATION.md).
+pub const DEFAULT_SCENARIO: &str = "examples/paper-calibrated-case-a.toml";
+
+/// The built-in copy of a shipped example with this path's file name.
+fn built_in(path: &Path) -> Option<&'static str> {
+    let name = path.file_name().and_then(|n| n.to_str())?;
+    BUILT_IN.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+}
 
 /// Read a file; a missing `examples/paper-*.toml` falls back to the built-in copy.
 fn read_input(path: &Path) -> Result<Input> {
-    if !path.exists() {
-        let name = path
-            .file_name()
-            .and_then(|n| n.to_str())
-            .unwrap_or_default();
-        if let Some((_, text)) = BUILT_IN.iter().find(|(n, _)| *n == name) {
-            return Ok(Input {
-                path: path.to_path_buf(),
-                text: text.to_string(),
-            });
-        }
+    if !path.exists()
+        && let Some(text) = built_in(path)
+    {
+        return Ok(Input {
+            path: path.to_path_buf(),
+            text: text.to_string(),
+        });
     }
     Input::read(path)
+}
+
+/// A file's text for the study library's reader, with the same fallback to the built-in
+/// copies of the examples.
+pub fn read_with_built_ins(path: &Path) -> std::io::Result<String> {
+    match std::fs::read_to_string(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            built_in(path).map(str::to_string).ok_or(e)
+        }
+        other => other,
+    }
 }
 
 pub fn vehicle(path: &Path) -> Result<(Input, Vehicle)> {

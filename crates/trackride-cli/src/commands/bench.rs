@@ -232,7 +232,7 @@ fn time_variant(case: &Case, repeats: usize, naive: bool, with_csv: bool) -> Res
         let _ = trackride_comfort::report::vertical_comfort(&acc, case.params.output_rate_hz);
         post.push(t0.elapsed().as_secs_f64());
         if with_csv {
-            let mut w = TimeseriesCsv::create(&tmp)?;
+            let mut w = TimeseriesCsv::create(&tmp, false)?;
             let t0 = Instant::now();
             case.prepared
                 .run(&profiles.enveloped, &case.params, &mut w)
@@ -286,7 +286,7 @@ fn memory(case: &Case, a: &Args) -> Result<()> {
     let before = peak_rss_kib();
     let (road, terrain_kib) = phase_peak(|| case.terrain(case.seed()))?;
     let (_, run_kib) = phase_peak(|| {
-        let mut csv = TimeseriesCsv::create(&tmp)?;
+        let mut csv = TimeseriesCsv::create(&tmp, false)?;
         let mut b = SummaryBuilder::statistics_only(case.stats_from_s, g);
         case.prepared
             .run(&road.enveloped, &case.params, &mut (&mut b, &mut csv))
@@ -770,6 +770,10 @@ mod tests {
         args: Args,
     }
 
+    fn examples_dir() -> std::path::PathBuf {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+    }
+
     fn case(flags: &[&str]) -> Case {
         let argv = std::iter::once("bench").chain(flags.iter().copied());
         load(&Cli::try_parse_from(argv).unwrap().args).unwrap()
@@ -810,22 +814,30 @@ mod tests {
 
     #[test]
     fn overrides_select_the_integrator_and_bad_values_are_refused() {
-        // the built-in case A: dopri5 at 1e-3, 1 ms across contacts
+        // the built-in calibrated case A: tsit5 at 5e-3, no limit across contacts
         let (method, scenario) = adaptive_settings(&case(&[]));
-        assert_eq!(method, AdaptiveMethod::Dopri5);
-        assert_eq!((scenario.rtol, scenario.atol), (1e-3, 1e-4));
+        assert_eq!(method, AdaptiveMethod::Tsit5);
+        assert_eq!((scenario.rtol, scenario.atol), (5e-3, 5e-4));
         let c = case(&["--tolerance", "1e-4", "--duration", "5"]);
         assert_eq!(c.params.duration_s, 5.0);
         let (method, p) = adaptive_settings(&c);
-        assert_eq!(method, AdaptiveMethod::Dopri5);
-        assert_eq!((p.rtol, p.atol), (1e-4, 1e-5));
-        assert_eq!((p.max_step_s, p.event_step_s), (0.01, 1e-3));
-        // --method keeps the scenario's settings, or takes --tolerance's
-        let (method, p) = adaptive_settings(&case(&["--method", "tsit5"]));
-        assert_eq!((method, p), (AdaptiveMethod::Tsit5, scenario));
-        let (method, p) = adaptive_settings(&case(&["--method", "tsit5", "--tolerance", "5e-3"]));
         assert_eq!(method, AdaptiveMethod::Tsit5);
-        assert_eq!((p.rtol, p.atol, p.event_step_s), (5e-3, 5e-4, 1e-3));
+        assert_eq!((p.rtol, p.atol), (1e-4, 1e-5));
+        assert_eq!((p.max_step_s, p.event_step_s), (0.01, f64::INFINITY));
+        // --method keeps the scenario's settings, or takes --tolerance's
+        let (method, p) = adaptive_settings(&case(&["--method", "dopri5"]));
+        assert_eq!((method, p), (AdaptiveMethod::Dopri5, scenario));
+        let (method, p) = adaptive_settings(&case(&["--method", "dopri5", "--tolerance", "1e-3"]));
+        assert_eq!(method, AdaptiveMethod::Dopri5);
+        assert_eq!(
+            (p.rtol, p.atol, p.event_step_s),
+            (1e-3, 1e-4, f64::INFINITY)
+        );
+        // the flying road keeps its 1 ms step limit across contacts
+        let flying = examples_dir().join("paper-case-a.toml");
+        let (method, p) = adaptive_settings(&case(&[flying.to_str().unwrap()]));
+        assert_eq!(method, AdaptiveMethod::Dopri5);
+        assert_eq!((p.rtol, p.atol, p.event_step_s), (1e-3, 1e-4, 1e-3));
         let c = case(&["--rk4-step", "0.001"]);
         assert_eq!(c.params.integrator, IntegratorChoice::Rk4 { step_s: 0.001 });
         for bad in [
