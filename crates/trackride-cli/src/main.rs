@@ -1,11 +1,16 @@
 //! `trackride`: the command line over the trackride libraries. Parses arguments, reads and
 //! writes files, prints reports; all physics lives in the library crates.
 
+mod attitude_peaks;
 mod charts;
+mod column_units;
 mod commands;
 mod decimal;
 mod files;
 mod loading;
+mod progress;
+mod run_files;
+mod run_inputs;
 mod timeseries;
 
 use clap::{Parser, Subcommand};
@@ -25,7 +30,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run a scenario and write time histories and a summary (default: the paper's case A).
+    /// Run a scenario and write time histories and a summary (default: the paper's case A, calibrated road).
     Simulate(commands::simulate::Args),
     /// Static equilibrium of a vehicle on flat ground: per-station table and hull attitude.
     Static {
@@ -55,6 +60,8 @@ enum Command {
     Validate(commands::validate::Args),
     /// Time the model (case A by default) against the naive baseline; accuracy-cost curve, sweep scaling.
     Bench(commands::bench::Args),
+    /// Write the self-contained report.html of a run's or a study's output directory.
+    Report(commands::report::Args),
 }
 
 fn main() -> ExitCode {
@@ -72,6 +79,7 @@ fn main() -> ExitCode {
         Command::Modes(a) => commands::modes::run(a),
         Command::Validate(a) => commands::validate::run(a),
         Command::Bench(a) => commands::bench::run(a),
+        Command::Report(a) => commands::report::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

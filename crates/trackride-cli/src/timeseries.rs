@@ -70,9 +70,18 @@ pub struct TimeseriesCsv {
 }
 
 impl TimeseriesCsv {
-    pub fn create(path: &Path) -> Result<TimeseriesCsv> {
+    /// `units_row`: a second line with each column's unit (docs/OUTPUTS.md).
+    pub fn create(path: &Path, units_row: bool) -> Result<TimeseriesCsv> {
         let mut file = AtomicFile::create(path)?;
-        writeln!(file.file(), "{}", header().join(","))?;
+        let header = header();
+        writeln!(file.file(), "{}", header.join(","))?;
+        if units_row {
+            writeln!(
+                file.file(),
+                "{}",
+                crate::column_units::units_row(&header).join(",")
+            )?;
+        }
         let (full, batches) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT);
         let (recycle, empty) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT + 2);
         let writer = std::thread::Builder::new()
@@ -204,7 +213,7 @@ mod tests {
     fn rows_round_trip_in_header_order_across_batches() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.csv");
-        let mut csv = TimeseriesCsv::create(&path).unwrap();
+        let mut csv = TimeseriesCsv::create(&path, false).unwrap();
         let rows = BATCH_ROWS * 2 + 7;
         for i in 0..rows {
             let x = i as f64;
@@ -267,7 +276,7 @@ mod tests {
     fn dropping_without_commit_leaves_no_file() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.csv");
-        drop(TimeseriesCsv::create(&path).unwrap());
+        drop(TimeseriesCsv::create(&path, false).unwrap());
         assert_eq!(
             std::fs::read_dir(dir.path()).unwrap().count(),
             0,
@@ -318,7 +327,8 @@ mod tests {
             // a new file each time: a rename over an existing file costs more than the
             // writing on ext4, which starts the replaced file's writeback in the rename
             let t0 = std::time::Instant::now();
-            let mut csv = TimeseriesCsv::create(&dir.path().join(format!("{i}.csv"))).unwrap();
+            let mut csv =
+                TimeseriesCsv::create(&dir.path().join(format!("{i}.csv")), false).unwrap();
             for batch in values.chunks(BATCH_ROWS * COLUMNS) {
                 csv.batch.extend_from_slice(batch);
                 csv.send();

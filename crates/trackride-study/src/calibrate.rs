@@ -485,6 +485,11 @@ impl<'r> Calibration<'r> {
             .sum()
     }
 
+    /// The most objective evaluations the fit makes (one more follows at the fitted point).
+    pub fn max_evaluations(&self) -> usize {
+        self.optimizer.max_evaluations
+    }
+
     /// Run the fit. `log` receives one line per evaluation (objective and values).
     pub fn run(
         &mut self,

@@ -88,6 +88,16 @@ pub fn run_case(
     inputs: &Materialised,
     seeds: &[u64],
 ) -> Result<CaseResult, StudyError> {
+    run_case_observed(name, inputs, seeds, &|| {})
+}
+
+/// As [`run_case`], calling `finished` as each seed's run ends (a progress display).
+pub fn run_case_observed(
+    name: &str,
+    inputs: &Materialised,
+    seeds: &[u64],
+    finished: &(dyn Fn() + Sync),
+) -> Result<CaseResult, StudyError> {
     let outs: Vec<Result<SeedRun, String>> = seeds
         .par_iter()
         .enumerate()
@@ -98,6 +108,7 @@ pub fn run_case(
             } else {
                 simulate::run(inputs, seed, &mut simulate::Ignore)
             };
+            finished();
             out.map(|o| {
                 let values = collect(&o.summary, o.comfort.as_ref());
                 (

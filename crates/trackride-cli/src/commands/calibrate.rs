@@ -1,7 +1,7 @@
 //! `trackride calibrate CALIBRATION.toml`: fit parameters to target metrics; write the fitted
 //! vehicle and scenario files of every case and the fit report (fit.txt, fit.json).
 
-use super::paper::read_with_built_ins;
+use crate::loading::read_with_built_ins;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
 use trackride_study::calibrate::{Calibration, fitted_files};
@@ -25,7 +25,19 @@ pub fn run(a: Args) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&cal.name));
-    let (report, fitted) = in_pool(a.threads, || cal.run(&mut |line| eprintln!("{line}")))??;
+    let bar = crate::progress::counter(cal.max_evaluations() as u64, "evaluations");
+    let (report, fitted) = in_pool(a.threads, || {
+        cal.run(&mut |line| match &bar {
+            Some(b) => {
+                b.inc(1);
+                b.set_message(line.split(" at ").next().unwrap_or(line).to_string());
+            }
+            None => eprintln!("{line}"),
+        })
+    })??;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
     let header = format!(
         "# Written by `trackride calibrate {}`: {}\n",

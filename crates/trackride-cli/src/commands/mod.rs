@@ -4,6 +4,7 @@ pub mod comfort;
 pub mod modes;
 pub mod paper;
 pub mod plot;
+pub mod report;
 pub mod ride_limit;
 pub mod simulate;
 pub mod statics;

@@ -1,66 +1,13 @@
 //! `trackride paper [--out DIR]`: the paper's Sections 3.1-3.2 for the MODEL.md-default files
-//! and the calibrated ones: Table 2 beside the paper with ratios, issue 4's checks, and the
+//! and the calibrated ones: Table 2 beside the paper with ratios, the Table 2 checks, and the
 //! Figs. 3-8 analogues for each case.
 
+use crate::loading::read_with_built_ins;
 use anyhow::{Context, Result, anyhow};
 use serde_json::json;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use trackride_study::paper::{self, CaseResult};
 use trackride_study::{BaseInputs, ParamPath, in_pool};
-
-/// Built-in copies of the examples `paper` and the study files use, so they run from anywhere.
-const BUILT_IN: &[(&str, &str)] = &[
-    (
-        "paper-case-a.toml",
-        include_str!("../../../../examples/paper-case-a.toml"),
-    ),
-    (
-        "paper-case-b.toml",
-        include_str!("../../../../examples/paper-case-b.toml"),
-    ),
-    (
-        "paper-vehicle-a.toml",
-        include_str!("../../../../examples/paper-vehicle-a.toml"),
-    ),
-    (
-        "paper-vehicle-b.toml",
-        include_str!("../../../../examples/paper-vehicle-b.toml"),
-    ),
-    (
-        "paper-calibrated-case-a.toml",
-        include_str!("../../../../examples/paper-calibrated-case-a.toml"),
-    ),
-    (
-        "paper-calibrated-case-b.toml",
-        include_str!("../../../../examples/paper-calibrated-case-b.toml"),
-    ),
-    (
-        "paper-calibrated-a.toml",
-        include_str!("../../../../examples/paper-calibrated-a.toml"),
-    ),
-    (
-        "paper-calibrated-b.toml",
-        include_str!("../../../../examples/paper-calibrated-b.toml"),
-    ),
-];
-
-/// Read a file; a missing `examples/paper-*.toml` falls back to its built-in copy.
-pub fn read_with_built_ins(path: &Path) -> std::io::Result<String> {
-    match std::fs::read_to_string(path) {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            let name = path
-                .file_name()
-                .and_then(|n| n.to_str())
-                .unwrap_or_default();
-            BUILT_IN
-                .iter()
-                .find(|(n, _)| *n == name)
-                .map(|(_, t)| t.to_string())
-                .ok_or(e)
-        }
-        other => other,
-    }
-}
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -100,7 +47,12 @@ const SETS: &[(&str, &str, &str, &str)] = &[
     ),
 ];
 
-fn run_set(a: &Args, scenario: &str, name: &str) -> Result<CaseResult> {
+fn run_set(
+    a: &Args,
+    scenario: &str,
+    name: &str,
+    finished: &(dyn Fn() + Sync),
+) -> Result<CaseResult> {
     let path = a.examples.join(scenario);
     let mut base = BaseInputs::load(&path, &read_with_built_ins)?;
     let mut set = Vec::new();
@@ -112,7 +64,7 @@ fn run_set(a: &Args, scenario: &str, name: &str) -> Result<CaseResult> {
     }
     let inputs = base.materialise(name, &set)?;
     let seeds: Vec<u64> = (1..=a.seeds).collect();
-    Ok(paper::run_case(name, &inputs, &seeds)?)
+    Ok(paper::run_case_observed(name, &inputs, &seeds, finished)?)
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -130,10 +82,22 @@ pub fn run(a: Args) -> Result<()> {
         .iter()
         .filter(|s| !a.calibrated_only || s.0 == "calibrated")
         .collect();
+    let bar = crate::progress::counter(sets.len() as u64 * 2 * a.seeds, "runs");
+    let finished = || {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    };
     for (tag, title, sa, sb) in sets {
-        eprintln!("running {title}: cases A and B over {} seeds ...", a.seeds);
+        match &bar {
+            Some(b) => b.set_message(title.to_string()),
+            None => eprintln!("running {title}: cases A and B over {} seeds ...", a.seeds),
+        }
         let (ra, rb) = in_pool(a.threads, || {
-            (run_set(&a, sa, "case A"), run_set(&a, sb, "case B"))
+            (
+                run_set(&a, sa, "case A", &finished),
+                run_set(&a, sb, "case B", &finished),
+            )
         })?;
         let (ra, rb) = (
             ra.with_context(|| format!("{title}, {sa}"))?,
@@ -144,19 +108,19 @@ pub fn run(a: Args) -> Result<()> {
             .with_context(|| format!("cannot create {}", dir.display()))?;
         let table = paper::table(title, &ra, &rb);
         let checks = paper::checks(&ra, &rb);
-        println!("{table}");
+        let mut text = format!("{table}\n");
         let passed = checks.iter().filter(|c| c.pass).count();
-        println!("  issue 4 checks: {passed} of {} pass", checks.len());
+        text += &format!("  Table 2 checks: {passed} of {} pass\n", checks.len());
         for c in checks.iter().filter(|c| !c.pass) {
-            println!("    FAIL {}", c.what);
+            text += &format!("    FAIL {}\n", c.what);
         }
         let driver_rms =
             trackride_study::metrics::metric_index("driver_acc_rms_g").map_err(|e| anyhow!(e))?;
         for (c, hours) in [(&ra, paper::FDP_A_MIN_HOURS), (&rb, paper::FDP_B_MAX_HOURS)] {
             if let Some(r) = &c.comfort {
                 let scale = paper::rms_for_fdp_hours(r, hours) / r.rms;
-                println!(
-                    "  {}, seed {}: FDP {:.1} h; its spectrum scaled to FDP = {hours} h has driver RMS {:.3} g (×{scale:.2})",
+                text += &format!(
+                    "  {}, seed {}: FDP {:.1} h; its spectrum scaled to FDP = {hours} h has driver RMS {:.3} g (×{scale:.2})\n",
                     c.name,
                     c.seeds[0],
                     r.fdp_exposure_hours,
@@ -164,7 +128,10 @@ pub fn run(a: Args) -> Result<()> {
                 );
             }
         }
-        println!();
+        match &bar {
+            Some(b) => b.suspend(|| println!("{text}")),
+            None => println!("{text}"),
+        }
         let mut figures = paper::write_figures(&dir, "a", &ra)?;
         figures.extend(paper::write_figures(&dir, "b", &rb)?);
         std::fs::write(dir.join("table2.txt"), &table)
@@ -178,11 +145,18 @@ pub fn run(a: Args) -> Result<()> {
             serde_json::Value::Object(m)
         };
         report.insert(tag.to_string(), json!({ "title": title, "seeds": ra.seeds, "case_a": metrics(&ra), "case_b": metrics(&rb), "checks": checks }));
-        eprintln!(
+        let wrote = format!(
             "  wrote {} and {} figures",
             dir.join("table2.txt").display(),
             figures.len()
         );
+        match &bar {
+            Some(b) => b.suspend(|| eprintln!("{wrote}")),
+            None => eprintln!("{wrote}"),
+        }
+    }
+    if let Some(b) = &bar {
+        b.finish_and_clear();
     }
     let text = serde_json::to_string_pretty(&serde_json::Value::Object(report))?;
     std::fs::write(out.join("paper.json"), text)

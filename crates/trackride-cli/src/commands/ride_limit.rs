@@ -70,8 +70,8 @@ pub struct Args {
     #[arg(long)]
     zero_phase: bool,
     /// Worker threads [default: the available cores].
-    #[arg(long, value_name = "N")]
-    jobs: Option<usize>,
+    #[arg(long, value_name = "N", alias = "jobs")]
+    threads: Option<usize>,
 }
 
 #[derive(Clone, Debug)]
@@ -285,24 +285,42 @@ pub fn run(a: Args) -> Result<()> {
             })
         })
         .collect::<Result<_>>()?;
-    let threads = a
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let threads = match a.threads {
+        Some(0) => return Err(anyhow!("--threads: must be at least 1")),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let bar = crate::progress::counter(
+        (vehicles.len() * (courses.len() + heights_m.len())) as u64,
+        "searches",
+    );
+    let finished = |line: String| match &bar {
+        Some(b) => {
+            b.println(line);
+            b.inc(1);
+        }
+        None => eprintln!("{line}"),
+    };
 
     let mut jobs: Vec<Box<dyn Fn() -> Result<Outcome> + Send + Sync + '_>> = Vec::new();
     for v in &vehicles {
         for c in &courses {
-            let (ap, search) = (&ap, &search);
+            let (ap, search, finished) = (&ap, &search, &finished);
             jobs.push(Box::new(move || {
                 let limit = ap
                     .limit(&v.prepared, &c.course, search)
                     .with_context(|| format!("{}: 6 W search on {}", v.path.display(), c.label))?;
-                eprintln!("  {}: {}: 6 W {}", v.label, c.label, describe(&limit));
+                finished(format!(
+                    "  {}: {}: 6 W {}",
+                    v.label,
+                    c.label,
+                    describe(&limit)
+                ));
                 Ok(Outcome { limit, shock: None })
             }));
         }
         for &h in &heights_m {
-            let search = &search;
+            let (search, finished) = (&search, &finished);
             jobs.push(Box::new(move || {
                 let crossing = ObstacleCrossing {
                     phase,
@@ -322,12 +340,12 @@ pub fn run(a: Args) -> Result<()> {
                     LimitStatus::ExceededAtMinimum => search.v_min_kmh,
                 };
                 let shock = crossing.cross(&v.prepared, at).with_context(what)?;
-                eprintln!(
+                finished(format!(
                     "  {}: {:.2} in half-round: 2.5 g {}",
                     v.label,
                     h / M_PER_IN,
                     describe(&limit)
-                );
+                ));
                 Ok(Outcome {
                     limit,
                     shock: Some((at, shock)),
@@ -341,7 +359,11 @@ pub fn run(a: Args) -> Result<()> {
         courses.len(),
         heights_m.len()
     );
-    let outcomes = run_parallel(jobs, threads)?;
+    let outcomes = run_parallel(jobs, threads);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let outcomes = outcomes?;
     let per_vehicle = courses.len() + heights_m.len();
 
     let mut ap_json = Vec::new();

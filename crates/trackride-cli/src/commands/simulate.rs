@@ -1,9 +1,12 @@
 //! `trackride simulate [SCENARIO]`: run, write `timeseries.csv` and `summary.json`, print the
 //! Table-2 style summary.
 
+use crate::attitude_peaks::AttitudePeaks;
 use crate::charts::{self, ChartChannels};
 use crate::files::{OutputDir, write_atomic};
 use crate::loading::{self, DEFAULT_SCENARIO};
+use crate::progress::RunProgress;
+use crate::run_inputs;
 use crate::timeseries::TimeseriesCsv;
 use anyhow::{Context, Result, anyhow};
 use serde_json::json;
@@ -13,12 +16,14 @@ use trackride_core::scenario::IntegratorChoice;
 use trackride_core::scenario::ModelKind;
 use trackride_core::units::M_S_PER_KMH;
 use trackride_core::{RunParameters, SummaryBuilder};
+use trackride_report::RideFacts;
 use trackride_terrain::Roughness;
 use trackride_terrain::spec::{EnvelopeKind, EnvelopeSpec};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario file (TOML); default: the paper's case A (examples/paper-case-a.toml, built in).
+    /// Scenario file (TOML); default: the paper's case A as its Table 2 reports it
+    /// (examples/paper-calibrated-case-a.toml, built in).
     scenario: Option<PathBuf>,
     /// Output directory [default: out/<scenario name>].
     #[arg(long)]
@@ -47,6 +52,34 @@ pub struct Args {
     /// Equations of motion, overriding the scenario's `model`.
     #[arg(long, value_enum)]
     model: Option<ModelArg>,
+    /// Also write report.html (with terrain.csv): a self-contained page of the run.
+    #[arg(long)]
+    report: bool,
+    /// Put a row of units under the header of timeseries.csv.
+    #[arg(long)]
+    units_row: bool,
+}
+
+impl Args {
+    /// The overriding flags as given, for `summary.json`.
+    fn overrides(&self) -> serde_json::Map<String, serde_json::Value> {
+        let mut m = serde_json::Map::new();
+        let mut put = |flag: &str, v: Option<String>| {
+            if let Some(v) = v {
+                m.insert(flag.into(), json!(v));
+            }
+        };
+        put(
+            "--terrain-file",
+            self.terrain_file.as_ref().map(|p| p.display().to_string()),
+        );
+        put("--envelope", self.envelope.map(|e| e.name().to_string()));
+        put("--duration", self.duration.map(|x| x.to_string()));
+        put("--speed-kmh", self.speed_kmh.map(|x| x.to_string()));
+        put("--seed", self.seed.map(|x| x.to_string()));
+        put("--model", self.model.map(|m| m.name().to_string()));
+        m
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -62,6 +95,25 @@ enum EnvelopeArg {
     None,
     MovingAverage,
     Disc,
+}
+
+impl ModelArg {
+    fn name(self) -> &'static str {
+        match self {
+            ModelArg::Paper => "paper",
+            ModelArg::Multibody => "multibody",
+        }
+    }
+}
+
+impl EnvelopeArg {
+    fn name(self) -> &'static str {
+        match self {
+            EnvelopeArg::None => "none",
+            EnvelopeArg::MovingAverage => "moving-average",
+            EnvelopeArg::Disc => "disc",
+        }
+    }
 }
 
 fn positive(flag: &str, x: f64) -> Result<f64> {
@@ -161,14 +213,18 @@ pub fn run(a: Args) -> Result<()> {
         integrator: sc.integrator,
     };
     let out = OutputDir::create(&out_path)?;
-    let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"))?;
+    let mut csv = TimeseriesCsv::create(&out.join("timeseries.csv"), a.units_row)?;
     let mut channels = ChartChannels::default();
+    let mut watch = (
+        AttitudePeaks::new(stats_from),
+        RunProgress::new(sc.duration_s),
+    );
     let t_run = Instant::now();
     let result = {
-        let mut observers: (
-            &mut SummaryBuilder,
-            (&mut TimeseriesCsv, Option<&mut ChartChannels>),
-        ) = (&mut builder, (&mut csv, a.plots.then_some(&mut channels)));
+        let mut observers = (
+            (&mut builder, &mut watch),
+            (&mut csv, a.plots.then_some(&mut channels)),
+        );
         trackride_validate::run::run_model(
             sc.model,
             &prepared,
@@ -177,6 +233,7 @@ pub fn run(a: Args) -> Result<()> {
             &mut observers,
         )
     };
+    watch.1.finish();
     let stats = result.map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
     let summary = builder.finish();
     let driver_acc = builder.into_driver_acc();
@@ -211,7 +268,23 @@ pub fn run(a: Args) -> Result<()> {
         "vehicle".into(),
         json!(l.vehicle_path.display().to_string()),
     );
+    obj.insert(
+        "inputs".into(),
+        run_inputs::describe(&l, &name, a.overrides()),
+    );
     obj.insert("speed_kmh".into(), json!(sc.speed_m_s / M_S_PER_KMH));
+    obj.insert("pitch_peak_rad".into(), json!(watch.0.pitch_rad));
+    obj.insert("roll_peak_rad".into(), json!(watch.0.roll_rad));
+    let warnings = trackride_report::ride_warnings(&RideFacts {
+        lift_off_shares: summary
+            .stations
+            .iter()
+            .map(|c| (c.station.clone(), c.lift_off_share))
+            .collect(),
+        pitch_peak_rad: watch.0.pitch_rad,
+        roll_peak_rad: watch.0.roll_rad,
+    });
+    obj.insert("warnings".into(), json!(warnings));
     obj.insert("seed".into(), json!(sc.terrain.seed));
     obj.insert("model".into(), json!(sc.model));
     obj.insert("realtime_factor".into(), json!(realtime_factor));
@@ -235,7 +308,19 @@ pub fn run(a: Args) -> Result<()> {
         Vec::new()
     };
     write_atomic(&out.join("summary.json"), text.as_bytes())?;
+    let mut written = vec![out.join("timeseries.csv"), out.join("summary.json")];
+    written.extend(charts.iter().cloned());
+    if a.report {
+        let terrain = out.join("terrain.csv");
+        crate::run_files::write_terrain_csv(&terrain, &profiles)?;
+        written.push(terrain);
+        written.push(super::report::write_run_report(&out.path, None)?);
+    }
+    crate::run_files::remove_stale(&out.path, &written)?;
     out.keep();
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
 
     if a.json {
         println!("{text}");
@@ -320,8 +405,13 @@ pub fn run(a: Args) -> Result<()> {
         terrain_s * 1e3
     );
     println!(
-        "  wrote {}/timeseries.csv and summary.json",
-        out_path.display()
+        "  wrote {}/timeseries.csv, summary.json{}",
+        out_path.display(),
+        if a.report {
+            ", terrain.csv and report.html"
+        } else {
+            ""
+        }
     );
     if !charts.is_empty() {
         println!(

@@ -1,7 +1,8 @@
 //! `trackride sweep STUDY.toml --out DIR`: run a parametric study (resumable), write
-//! results.csv / results.jsonl / cases.csv and the metric-against-parameter charts.
+//! results.csv / results.jsonl / cases.csv / study.json, the metric-against-parameter charts
+//! and, with `--report`, report.html.
 
-use super::paper::read_with_built_ins;
+use crate::loading::read_with_built_ins;
 use anyhow::Result;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -20,6 +21,9 @@ pub struct Args {
     /// Skip the charts.
     #[arg(long)]
     no_charts: bool,
+    /// Also write report.html: the study table and its charts in one self-contained page.
+    #[arg(long)]
+    report: bool,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -58,6 +62,14 @@ pub fn run(a: Args) -> Result<()> {
         out.display(),
         if a.no_charts { "" } else { " and chart-*.png" }
     );
+    if a.report {
+        if r.complete {
+            let page = super::report::write_sweep_report(&out, None)?;
+            println!("  wrote {}", page.display());
+        } else {
+            println!("  no report: the study is not complete");
+        }
+    }
     for row in r.rows.iter().filter(|r| r.status != "ok") {
         println!(
             "  failed: {} seed {}: {}",

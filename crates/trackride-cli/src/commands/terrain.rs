@@ -1,10 +1,9 @@
 //! `trackride terrain SCENARIO --out DIR`: the scenario's raw and enveloped profiles, their
 //! variance, and the ISO 8608 level and slope fitted to their PSD where the ISO law applies.
 
-use crate::files::{AtomicFile, OutputDir};
+use crate::files::OutputDir;
 use crate::loading;
 use anyhow::{Result, anyhow};
-use std::io::Write;
 use std::path::PathBuf;
 use trackride_terrain::iso8608::{self, Iso8608Class};
 use trackride_terrain::{Profile, Roughness, Track};
@@ -77,32 +76,9 @@ pub fn run(a: Args) -> Result<()> {
         .map_err(|e| anyhow!("{}: terrain: {e}", a.scenario.display()))?;
     let out = OutputDir::create(&a.out)?;
     let path = out.join("terrain.csv");
-    let mut f = AtomicFile::create(&path)?;
-    writeln!(
-        f.file(),
-        "distance_m,left_m,right_m,left_enveloped_m,right_enveloped_m"
-    )?;
-    let (raw, env) = (&profiles.raw, &profiles.enveloped);
-    let mut b = ryu::Buffer::new();
-    for i in 0..raw.len() {
-        let row = [
-            i as f64 * raw.spacing_m(),
-            raw.track(Track::Left)[i],
-            raw.track(Track::Right)[i],
-            env.track(Track::Left)[i],
-            env.track(Track::Right)[i],
-        ];
-        let mut line = String::with_capacity(96);
-        for (j, x) in row.iter().enumerate() {
-            if j > 0 {
-                line.push(',');
-            }
-            line.push_str(b.format(*x));
-        }
-        writeln!(f.file(), "{line}")?;
-    }
-    f.commit()?;
+    crate::run_files::write_terrain_csv(&path, &profiles)?;
     out.keep();
+    let (raw, env) = (&profiles.raw, &profiles.enveloped);
 
     let band = fit_band(&t.roughness, t.spacing_m);
     println!(
