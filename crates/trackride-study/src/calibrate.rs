@@ -195,6 +195,7 @@ pub struct TargetResult {
 pub struct FitReport {
     pub name: String,
     pub seeds: Vec<u64>,
+    /// J at the fitted values, evaluated again (equal to the smallest J the simplex found).
     pub objective: f64,
     pub initial_objective: f64,
     pub evaluations: usize,
@@ -419,10 +420,15 @@ impl<'r> Calibration<'r> {
             .zip(x)
             .map(|(p, &u)| p.value(u))
             .collect();
+        self.materialise_values(&values)
+    }
+
+    /// Every case's files with the parameters at `values`.
+    fn materialise_values(&mut self, values: &[f64]) -> Result<Vec<Materialised>, StudyError> {
         let mut out = Vec::new();
         for (ci, case) in self.cases.iter_mut().enumerate() {
             let mut a = case.fixed.clone();
-            for (p, v) in self.parameters.iter().zip(&values) {
+            for (p, v) in self.parameters.iter().zip(values) {
                 if p.cases.contains(&ci) {
                     a.push((p.path.clone(), toml::Value::Float(*v)));
                 }
@@ -432,7 +438,7 @@ impl<'r> Calibration<'r> {
                 case.name,
                 self.parameters
                     .iter()
-                    .zip(&values)
+                    .zip(values)
                     .map(|(p, v)| format!("{}={v:.6e}", p.path))
                     .collect::<Vec<_>>()
                     .join(", ")
@@ -541,7 +547,15 @@ impl<'r> Calibration<'r> {
         if let Some(e) = fatal {
             return Err(e);
         }
-        let cases = self.materialise(&min.x)?;
+        // the fitted values as the fitted files hold them: in full, so that the files
+        // reproduce the fit exactly (J is rough at the scale of a rounding: a few per cent)
+        let written: Vec<f64> = self
+            .parameters
+            .iter()
+            .zip(&min.x)
+            .map(|(p, &u)| p.value(u))
+            .collect();
+        let cases = self.materialise_values(&written)?;
         let stats = self.evaluate(&cases).map_err(|reason| StudyError::Case {
             case: "fitted point".into(),
             reason,
@@ -557,9 +571,10 @@ impl<'r> Calibration<'r> {
                 .parameters
                 .iter()
                 .zip(&min.x)
-                .map(|(p, &u)| FittedParameter {
+                .zip(&written)
+                .map(|((p, &u), &value)| FittedParameter {
                     path: p.path.to_string(),
-                    value: p.value(u),
+                    value,
                     initial: p.initial,
                     min: p.min,
                     max: p.max,
@@ -655,14 +670,29 @@ impl FitReport {
     }
 }
 
-/// The fitted files as TOML text: (vehicle, scenario); the scenario names `vehicle_file`.
+/// The fitted files as TOML text: (vehicle, scenario). The scenario is named `scenario_name`
+/// (its own name, so its runs do not land in the base scenario's output directory) and names
+/// `vehicle_file`; the vehicle's name says which calibration fitted it.
 pub fn fitted_files(
     case: &FittedCase,
+    scenario_name: &str,
+    calibration: &str,
     vehicle_file: &str,
     header: &str,
 ) -> Result<(String, String), StudyError> {
     let mut scenario = case.inputs.scenario_toml.clone();
+    scenario.insert("name".into(), toml::Value::String(scenario_name.into()));
     scenario.insert("vehicle".into(), toml::Value::String(vehicle_file.into()));
+    let mut vehicle = case.inputs.vehicle_toml.clone();
+    let base_name = vehicle
+        .get("name")
+        .and_then(toml::Value::as_str)
+        .unwrap_or("vehicle")
+        .to_string();
+    vehicle.insert(
+        "name".into(),
+        toml::Value::String(format!("{base_name}, fitted by {calibration}")),
+    );
     let ser = |t: &toml::Table| {
         toml::to_string(t).map_err(|e| StudyError::Case {
             case: case.name.clone(),
@@ -670,7 +700,7 @@ pub fn fitted_files(
         })
     };
     Ok((
-        format!("{header}{}", ser(&case.inputs.vehicle_toml)?),
+        format!("{header}{}", ser(&vehicle)?),
         format!("{header}{}", ser(&scenario)?),
     ))
 }

@@ -1,6 +1,8 @@
 //! `trackride calibrate CALIBRATION.toml`: fit parameters to target metrics; write the fitted
-//! vehicle and scenario files of every case and the fit report (fit.txt, fit.json).
+//! vehicle and scenario files of every case (`<case>-scenario.toml` named
+//! `<calibration>-<case>`, `<case>-vehicle.toml`) and the fit report (fit.txt, fit.json).
 
+use crate::files::write_atomic;
 use crate::loading::read_with_built_ins;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
@@ -55,17 +57,21 @@ pub fn run(a: Args) -> Result<()> {
             .to_lowercase()
             .replace(|c: char| !c.is_ascii_alphanumeric(), "-");
         let vehicle_file = format!("{stem}-vehicle.toml");
-        let (vehicle, scenario) = fitted_files(case, &vehicle_file, &header)?;
-        std::fs::write(out.join(&vehicle_file), vehicle)
-            .with_context(|| format!("cannot write in {}", out.display()))?;
-        std::fs::write(out.join(format!("{stem}-scenario.toml")), scenario)
-            .with_context(|| format!("cannot write in {}", out.display()))?;
+        let scenario_name = format!("{}-{stem}", cal.name);
+        let (vehicle, scenario) =
+            fitted_files(case, &scenario_name, &cal.name, &vehicle_file, &header)?;
+        write_atomic(&out.join(&vehicle_file), vehicle.as_bytes())?;
+        write_atomic(
+            &out.join(format!("{stem}-scenario.toml")),
+            scenario.as_bytes(),
+        )?;
     }
     let text = report.text();
-    std::fs::write(out.join("fit.txt"), &text)
-        .with_context(|| format!("cannot write in {}", out.display()))?;
-    std::fs::write(out.join("fit.json"), serde_json::to_string_pretty(&report)?)
-        .with_context(|| format!("cannot write in {}", out.display()))?;
+    write_atomic(&out.join("fit.txt"), text.as_bytes())?;
+    write_atomic(
+        &out.join("fit.json"),
+        serde_json::to_string_pretty(&report)?.as_bytes(),
+    )?;
     println!("{text}");
     println!(
         "wrote {}/fit.txt, fit.json and the fitted files of {} cases",
