@@ -1,4 +1,4 @@
-//! ISO 2631-1:1997 frequency weightings Wk, Wd, Wf as specified in ISO 8041-1 (MODEL.md §7).
+//! ISO 2631-1:1997 frequency weightings Wk, Wd, Wf and We as specified in ISO 8041-1 (MODEL.md §7).
 
 use std::f64::consts::{PI, SQRT_2};
 
@@ -17,6 +17,9 @@ pub enum Weighting {
     Wd,
     /// Vertical motion sickness (0.1-0.5 Hz).
     Wf,
+    /// Rotational (roll, pitch, yaw) whole-body vibration at the seat, comfort (Table 3): a
+    /// band-limited constant-velocity weighting above 1 Hz; input in rad/s².
+    We,
 }
 
 /// The ISO 8041-1 parameters of one weighting; an infinite frequency makes its stage 1.
@@ -60,6 +63,17 @@ impl Weighting {
                 f2_hz: 100.0,
                 f3_hz: 2.0,
                 f4_hz: 2.0,
+                q4: 0.63,
+                f5_hz: inf,
+                q5: 1.0,
+                f6_hz: inf,
+                q6: 1.0,
+            },
+            Weighting::We => WeightingParameters {
+                f1_hz: 0.4,
+                f2_hz: 100.0,
+                f3_hz: 1.0,
+                f4_hz: 1.0,
                 q4: 0.63,
                 f5_hz: inf,
                 q5: 1.0,
@@ -148,6 +162,7 @@ impl std::fmt::Display for Weighting {
             Weighting::Wk => "Wk",
             Weighting::Wd => "Wd",
             Weighting::Wf => "Wf",
+            Weighting::We => "We",
         })
     }
 }
@@ -196,7 +211,7 @@ mod tests {
 
     #[test]
     fn matches_iso_8041_formula_at_every_third_octave_centre() {
-        for w in [Weighting::Wk, Weighting::Wd, Weighting::Wf] {
+        for w in [Weighting::Wk, Weighting::Wd, Weighting::Wf, Weighting::We] {
             for n in -20..=20 {
                 let f = 10f64.powf(f64::from(n) / 10.0);
                 let (a, b) = (w.magnitude(f), magnitude_formula(w, f));
@@ -207,10 +222,22 @@ mod tests {
 
     #[test]
     fn zero_at_dc_and_real_response_is_finite() {
-        for w in [Weighting::Wk, Weighting::Wd, Weighting::Wf] {
+        for w in [Weighting::Wk, Weighting::Wd, Weighting::Wf, Weighting::We] {
             assert_eq!(w.magnitude(0.0), 0.0);
             let (re, im) = w.response(1000.0);
             assert!(re.is_finite() && im.is_finite());
+        }
+    }
+
+    #[test]
+    fn we_is_constant_velocity_above_one_hertz() {
+        // ISO 8041-1 gives We as 0.06287 at its reference frequency 100 rad/s (15.915 Hz);
+        // between the 1 Hz transition and the 100 Hz band limit it falls as 1/f.
+        let reference = Weighting::We.magnitude(100.0 / (2.0 * PI));
+        assert!((reference - 0.06287).abs() < 5e-5, "{reference}");
+        for f in [4.0, 8.0, 16.0] {
+            let m = Weighting::We.magnitude(f);
+            assert!((m * f - 1.0).abs() < 0.05, "{f} Hz: {m}");
         }
     }
 
