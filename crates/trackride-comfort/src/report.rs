@@ -38,8 +38,7 @@ pub struct ComfortReport {
     pub crest_factor: f64,
     /// ISO 2631-1 Annex C reaction to a_w.
     pub comfort: ComfortReaction,
-    /// ISO 2631-1 §6.3: true when a_w alone is enough; `basic_method` says which ratio failed.
-    pub basic_method_sufficient: bool,
+    /// ISO 2631-1 §6.3: whether a_w alone is enough (`sufficient`) and which ratio failed.
     pub basic_method: BasicMethodCheck,
     /// Old ISO 2631 fatigue-decreased proficiency time, h (see `fdp_exposure_bound`).
     pub fdp_exposure_hours: f64,
@@ -96,7 +95,6 @@ pub fn vertical_comfort(acc_m_s2: &[f64], fs_hz: f64) -> Result<ComfortReport, S
         mtvv,
         crest_factor,
         comfort: iso2631::comfort_reaction(aw_wk),
-        basic_method_sufficient: basic_method.sufficient,
         basic_method,
         fdp_exposure_hours: verdict.exposure_hours,
         fdp_exposure_bound: verdict.exposure_bound,

@@ -28,7 +28,7 @@ fn sine_report_has_closed_form_values() {
     assert!((r.mtvv / aw - 1.0).abs() < 0.05);
     assert!((r.crest_factor / SQRT_2 - 1.0).abs() < 0.1);
     assert_eq!(r.comfort, ComfortReaction::FairlyUncomfortable); // a_w ≈ 0.73 m/s²
-    assert!(r.basic_method_sufficient);
+    assert!(r.basic_method.sufficient);
     assert!((r.duration_s - 120.0).abs() < 1e-12);
     assert!((r.rms - a / SQRT_2).abs() < 1e-9);
     // 0.707 m/s² in the 5 Hz band lies between the 4 h (0.53) and 2.5 h (0.71) curves.
@@ -86,7 +86,6 @@ fn json_has_the_promised_keys() {
         "fdp_limiting_band_hz",
         "absorbed_power_w",
         "third_octave",
-        "basic_method_sufficient",
         "exposure_limit_hours",
         "reduced_comfort_hours",
         "duration_s",
@@ -94,6 +93,11 @@ fn json_has_the_promised_keys() {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert!(v["comfort"].is_string());
+    assert_eq!(v["basic_method"]["sufficient"], true);
+    // each value once: no `basic_method_sufficient` beside `basic_method.sufficient`, no
+    // second crest factor inside `basic_method`
+    assert!(v.get("basic_method_sufficient").is_none());
+    assert!(v["basic_method"].get("crest_factor").is_none());
     let band = &v["third_octave"][0];
     assert!(band["fc_hz"].is_number() && band["rms"].is_number());
 }

@@ -10,6 +10,8 @@ pub const VDV_RATIO_LIMIT: f64 = 1.75;
 /// The three §6.3 ratios and whether each is within its limit.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct BasicMethodCheck {
+    /// The crest factor tested (the report's `crest_factor`; not serialised twice).
+    #[serde(skip)]
     pub crest_factor: f64,
     /// MTVV / a_w.
     pub mtvv_ratio: f64,
