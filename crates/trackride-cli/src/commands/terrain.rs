@@ -34,6 +34,29 @@ fn fit_band(roughness: &Roughness, spacing_m: f64) -> (f64, f64) {
     (lo.min(hi / 4.0), hi)
 }
 
+/// ISO 8608 classes are levels of spectra of slope −2 (waviness 2) at n0 = 0.1 cycles/m; a
+/// slope further from −2 than this makes the class a comparison of unlike spectra.
+const SLOPE_TOLERANCE: f64 = 0.25;
+
+/// Why a fitted class does not mean what ISO 8608 means by it, if it does not: the level read
+/// at n0 lies outside the band the fit covers (an extrapolation), or the slope is not ISO's.
+fn class_caveats(band: (f64, f64), slope: f64) -> Vec<String> {
+    let n0 = iso8608::N0_CYCLES_PER_M;
+    let mut out = Vec::new();
+    if n0 < band.0 || n0 > band.1 {
+        out.push(format!(
+            "the level at n0 = {n0} cycles/m is extrapolated from a fit over {:.3}-{:.3} cycles/m",
+            band.0, band.1
+        ));
+    }
+    if (slope + 2.0).abs() > SLOPE_TOLERANCE {
+        out.push(format!(
+            "the slope {slope:.2} is not ISO 8608's -2 (±{SLOPE_TOLERANCE}): the class compares levels of unlike spectra"
+        ));
+    }
+    out
+}
+
 struct TrackStats {
     variance_m2: f64,
     fit: Option<iso8608::PsdFit>,
@@ -98,15 +121,32 @@ pub fn run(a: Args) -> Result<()> {
         t.ramp_m, band.0, band.1
     );
     println!("  profile          variance (m²)   σ (mm)   G_d(n0) fitted (1e-6 m³)  class   slope");
+    let mut caveats: Vec<String> = Vec::new();
     for (name, p) in [("raw", raw), ("enveloped", env)] {
         for track in [Track::Left, Track::Right] {
             let s = stats(p, track, t.ramp_m, band)?;
             let (level, class, slope) = match s.fit {
-                Some(fit) => (
-                    format!("{:.0}", fit.gd_n0_m3 * 1e6),
-                    Iso8608Class::classify(fit.gd_n0_m3).map_or("-".to_string(), |c| c.to_string()),
-                    format!("{:.3}", fit.slope),
-                ),
+                Some(fit) => {
+                    let why = class_caveats(band, fit.slope);
+                    let class = Iso8608Class::classify(fit.gd_n0_m3)
+                        .map_or("-".to_string(), |c| c.to_string());
+                    let class = if why.is_empty() {
+                        class
+                    } else {
+                        for w in why {
+                            let line = format!("{name} {track}: {w}");
+                            if !caveats.contains(&line) {
+                                caveats.push(line);
+                            }
+                        }
+                        format!("{class}*")
+                    };
+                    (
+                        format!("{:.0}", fit.gd_n0_m3 * 1e6),
+                        class,
+                        format!("{:.3}", fit.slope),
+                    )
+                }
                 None => ("-".into(), "-".into(), "-".into()),
             };
             println!(
@@ -121,6 +161,29 @@ pub fn run(a: Args) -> Result<()> {
             );
         }
     }
+    if !caveats.is_empty() {
+        println!("  * the fitted class is outside what ISO 8608's classes describe:");
+        for c in &caveats {
+            println!("    {c}");
+        }
+    }
     println!("  wrote {}", path.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_class_is_qualified_outside_the_band_or_slope_where_it_holds() {
+        assert!(class_caveats((0.05, 2.0), -2.1).is_empty());
+        let below = class_caveats((0.32, 2.83), -2.0);
+        assert_eq!(below.len(), 1);
+        assert!(below[0].contains("extrapolated") && below[0].contains("0.320-2.830"));
+        let steep = class_caveats((0.05, 2.0), -3.1);
+        assert_eq!(steep.len(), 1);
+        assert!(steep[0].contains("-3.10"));
+        assert_eq!(class_caveats((0.5, 2.0), -1.2).len(), 2);
+    }
 }
