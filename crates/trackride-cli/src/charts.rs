@@ -1,4 +1,4 @@
-//! The standard charts of a run (issue 3): the time histories, the bounce and driver
+//! The standard charts of a run: the time histories, the bounce and driver
 //! acceleration PSDs, and the paper's Fig. 7-8 chart (driver spectrum over the ISO 2631 FDP
 //! curves), each as PNG and SVG.
 
@@ -35,6 +35,9 @@ pub fn read_csv(path: &Path) -> Result<ChartChannels> {
     let mut c = ChartChannels::default();
     for (i, rec) in r.records().enumerate() {
         let rec = rec.map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        if i == 0 && rec.get(idx[0]).map(str::trim) == Some("s") {
+            continue; // the units row of `simulate --units-row`
+        }
         let mut v = [0.0; 5];
         for (j, &k) in idx.iter().enumerate() {
             let cell = rec.get(k).unwrap_or("");

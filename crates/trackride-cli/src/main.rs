@@ -42,7 +42,7 @@ enum Command {
     },
     /// Generate a scenario's terrain, write the raw and enveloped profiles, report their statistics.
     Terrain(commands::terrain::Args),
-    /// Ride comfort of a measured or simulated vertical acceleration in a CSV file.
+    /// Ride comfort of a measured or simulated acceleration in a CSV file: vertical, or pitch, roll, yaw.
     Comfort(commands::comfort::Args),
     /// Draw the charts of a simulation from its timeseries.csv.
     Plot(commands::plot::Args),
@@ -58,14 +58,26 @@ enum Command {
     Modes(commands::modes::Args),
     /// Compare the paper formulation with the independent multibody (Lagrange) formulation on a scenario.
     Validate(commands::validate::Args),
-    /// Time the model (case A by default) against the naive baseline; accuracy-cost curve, sweep scaling.
+    /// Time the model (the calibrated case A by default) against the naive baseline; accuracy-cost curve, sweep scaling.
     Bench(commands::bench::Args),
     /// Write the self-contained report.html of a run's or a study's output directory.
     Report(commands::report::Args),
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // Every error, argument errors included, exits with status 1 (README); help and version
+    // are not errors.
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
     let result = match cli.command {
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Static { vehicle, json } => commands::statics::run(&vehicle, json),

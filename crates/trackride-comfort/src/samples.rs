@@ -52,8 +52,8 @@ pub enum SamplesError {
         time_s: f64,
     },
     #[error(
-        "line {line}, column \"{column}\": time step {step_s} s differs from the typical \
-         (median) step {median_step_s} s by more than {tolerance_s:e} s; the data must be \
+        "line {line}, column \"{column}\": time step {step_s:.6e} s differs from the typical \
+         (median) step {median_step_s:.6e} s by more than {tolerance_s:.2e} s; the data must be \
          uniformly sampled (resample it first)"
     )]
     NonUniformTime {
@@ -66,7 +66,8 @@ pub enum SamplesError {
 }
 
 /// Read the column `column` of a CSV (header required, fields trimmed) sampled at the times in
-/// `time_column` (seconds), and the sample rate.
+/// `time_column` (seconds), and the sample rate. A units row under the header (a first row in
+/// which no field is a number, as `trackride simulate --units-row` writes) is skipped.
 ///
 /// Sampling must be uniform: each step may differ from the median step by at most
 /// 1e-6 × mean step plus the printed resolution of its two timestamps (a time written with d
@@ -100,8 +101,11 @@ pub fn read_column<R: Read>(
     let mut quanta = Vec::new();
     let mut lines = Vec::new();
     let mut values = Vec::new();
-    for record in reader.records() {
+    for (k, record) in reader.records().enumerate() {
         let record = record.map_err(csv_error)?;
+        if k == 0 && record.iter().all(|f| f.parse::<f64>().is_err()) {
+            continue;
+        }
         let line = record.position().map_or(0, |p| p.line());
         let cell = |i: usize, name: &str| -> Result<(f64, &str), SamplesError> {
             let text = record.get(i).unwrap_or("");
@@ -215,6 +219,20 @@ mod tests {
     fn resolution_is_pooled_over_neighbours() {
         let q = [1.0, 1e-2, 1e-3, 1e-2, 1e-2];
         assert_eq!(local_resolution(&q), vec![1e-3; 5]);
+    }
+
+    #[test]
+    fn a_units_row_under_the_header_is_skipped() {
+        let text = "t,a\ns,m/s^2\n0,1\n0.5,2\n1,3\n";
+        let s = read_column(text.as_bytes(), "t", "a").unwrap();
+        assert_eq!(s.values, vec![1.0, 2.0, 3.0]);
+        assert!((s.fs_hz - 2.0).abs() < 1e-12);
+        // a non-numeric value in a data row is still an error
+        let bad = "t,a\n0,1\n0.5,x\n";
+        assert!(matches!(
+            read_column(bad.as_bytes(), "t", "a"),
+            Err(SamplesError::NotNumeric { line: 3, .. })
+        ));
     }
 
     #[test]

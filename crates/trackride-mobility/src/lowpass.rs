@@ -56,7 +56,7 @@ pub struct Butterworth4 {
 /// Why a filter cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error(
-    "low-pass filter: corner {corner_hz} Hz must be positive and below the Nyquist frequency {nyquist_hz} Hz"
+    "low-pass filter: corner {corner_hz} Hz must be positive and below the Nyquist frequency {nyquist_hz:.1} Hz"
 )]
 pub struct FilterError {
     pub corner_hz: f64,

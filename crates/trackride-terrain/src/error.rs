@@ -10,7 +10,7 @@ pub enum TerrainError {
     InvalidLength { length_m: f64 },
     /// The requested profile would need more samples than allowed.
     #[error(
-        "a {length_m} m profile at {spacing_m} m spacing needs {samples} samples per track \
+        "a {length_m:.1} m profile at {spacing_m} m spacing needs {samples:.0} samples per track \
          (limit {limit}); shorten it or use a coarser spacing"
     )]
     TooManySamples {
@@ -29,7 +29,7 @@ pub enum TerrainError {
     #[error("a measured profile was supplied but the roughness kind is {kind}")]
     MeasuredUnexpected { kind: &'static str },
     /// The measured profile does not cover the requested length.
-    #[error("the measured profile is {available_m} m long but {needed_m} m are needed")]
+    #[error("the measured profile is {available_m:.2} m long but {needed_m:.2} m are needed")]
     MeasuredTooShort { available_m: f64, needed_m: f64 },
     /// Profile spacing is not a positive finite number.
     #[error("profile spacing must be positive and finite (got {spacing_m} m)")]

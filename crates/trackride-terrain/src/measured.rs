@@ -53,7 +53,7 @@ pub enum MeasuredErrorKind {
     #[error("a profile needs at least 2 data rows, found {rows}")]
     TooFewRows { rows: usize },
     #[error(
-        "resampling at the median step {step_m} m would need {samples} samples (limit {limit})"
+        "resampling at the median step {step_m:.6} m would need {samples:.0} samples (limit {limit})"
     )]
     TooManySamples {
         step_m: f64,

@@ -1,5 +1,5 @@
-//! `trackride bench [SCENARIO]`: how fast the model runs (issue 6). For a scenario (default:
-//! the paper's case A at its default settings) it times terrain generation, integration,
+//! `trackride bench [SCENARIO]`: how fast the model runs. For a scenario (default: the
+//! paper's case A on the calibrated road, at its settings) it times terrain generation, integration,
 //! timeseries writing and post-processing, the median of several runs on one thread, and the
 //! same for the naive baseline (dense LU with allocation per evaluation). `--accuracy`
 //! compares the Table-2 RMS values with a tenfold tighter tolerance; `--curve` prints the
@@ -19,7 +19,7 @@ use trackride_terrain::{Profile, TerrainProfiles};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario file (TOML); default: the paper's case A (built in).
+    /// Scenario file (TOML); default: the paper's case A on the calibrated road (built in).
     scenario: Option<PathBuf>,
     /// Simulated time per run, s, overriding the scenario's.
     #[arg(long, value_name = "S")]

@@ -12,7 +12,7 @@ use trackride_validate::compare::{ComparisonParameters, compare};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario file (TOML); default: the paper's case A.
+    /// Scenario file (TOML); default: the paper's case A on the calibrated road (built in).
     scenario: Option<PathBuf>,
     /// Output directory for validate.json and bounce_psd.png [default: out/<scenario name>-validate].
     #[arg(long)]
