@@ -394,3 +394,257 @@ fn the_multibody_model_is_selectable() {
     assert_eq!(j["model"], "multibody");
     assert!(j["driver_acc_rms_g"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn argument_errors_exit_with_status_one_and_help_with_zero() {
+    let tmp = tempfile::tempdir().unwrap();
+    for args in [
+        &["simulate", "--no-such-flag"][..],
+        &["simulate", "--duration", "ten"],
+        &["no-such-command"],
+        &[],
+    ] {
+        let o = trackride(args, tmp.path());
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"));
+    }
+    let o = trackride(&["simulate", "--help"], tmp.path());
+    assert_eq!(o.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("--report"));
+}
+
+#[test]
+fn summary_records_the_effective_inputs_and_overrides() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = trackride(
+        &[
+            "simulate",
+            "--duration",
+            "6",
+            "--seed",
+            "3",
+            "--envelope",
+            "moving-average",
+            "--out",
+            "run",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(tmp.path().join("run/summary.json")).unwrap(),
+    )
+    .unwrap();
+    let inputs = &s["inputs"];
+    assert_eq!(inputs["overrides"]["--duration"], "6");
+    assert_eq!(inputs["overrides"]["--seed"], "3");
+    assert_eq!(inputs["overrides"]["--envelope"], "moving-average");
+    assert_eq!(inputs["terrain"]["seed"], 3);
+    assert_eq!(inputs["terrain"]["envelope"]["kind"], "moving-average");
+    assert!(inputs["terrain"]["envelope"]["window_m"].as_f64().unwrap() > 0.0);
+    assert_eq!(inputs["terrain"]["iso_class"], "E");
+    assert_eq!(inputs["scenario_name"], "paper-calibrated-case-a");
+    assert_eq!(inputs["output_rate_hz"], 500.0);
+    assert_eq!(inputs["trackride_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(s["duration_s"], 6.0);
+    assert!(
+        s["warnings"].as_array().unwrap().is_empty(),
+        "{}",
+        s["warnings"]
+    );
+    // one value per key: no duplicates left in the comfort report
+    assert!(s["comfort"].get("basic_method_sufficient").is_none());
+    assert!(s["comfort"]["basic_method"].get("crest_factor").is_none());
+}
+
+#[test]
+fn the_flying_road_is_named_with_a_warning() {
+    let tmp = tempfile::tempdir().unwrap();
+    let flying = examples().join("paper-case-a.toml");
+    let o = trackride(
+        &[
+            "simulate",
+            flying.to_str().unwrap(),
+            "--duration",
+            "10",
+            "--out",
+            "run",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("warning: the wheels are off the ground more than half the time"),
+        "{e}"
+    );
+    assert!(e.contains("Try"), "{e}");
+    let s: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(tmp.path().join("run/summary.json")).unwrap(),
+    )
+    .unwrap();
+    assert!(!s["warnings"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn a_units_row_is_written_on_request_and_read_by_plot_and_comfort() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = trackride(
+        &["simulate", "--duration", "8", "--units-row", "--out", "run"],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(tmp.path().join("run/timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let units: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header.len(), units.len());
+    for (column, unit) in [
+        ("t", "s"),
+        ("pitch_acc", "rad/s^2"),
+        ("driver_acc", "m/s^2"),
+        ("pad_force_L1_n", "N"),
+        ("gas_pressure_R7_bar", "bar"),
+        ("arm_angle_L4_rad", "rad"),
+    ] {
+        let i = header.iter().position(|h| *h == column).unwrap();
+        assert_eq!(units[i], unit, "{column}");
+    }
+    let ts = tmp.path().join("run/timeseries.csv");
+    let o = trackride(
+        &[
+            "comfort",
+            ts.to_str().unwrap(),
+            "--column",
+            "driver_acc",
+            "--json",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = trackride(&["plot", ts.to_str().unwrap()], tmp.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = trackride(
+        &["report", tmp.path().join("run").to_str().unwrap()],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn comfort_weights_a_rotational_column_with_we() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = trackride(&["simulate", "--duration", "8", "--out", "run"], tmp.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let ts = tmp.path().join("run/timeseries.csv");
+    let o = trackride(
+        &[
+            "comfort",
+            ts.to_str().unwrap(),
+            "--column",
+            "pitch_acc",
+            "--json",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(j["axis"], "pitch");
+    assert_eq!(j["k_m_per_rad"], 0.4);
+    assert!(j["aw_we_rad_s2"].as_f64().unwrap() > 0.0);
+    assert!(
+        j.get("fdp_exposure_hours").is_none(),
+        "no FDP time for a rotation"
+    );
+    let text = trackride(
+        &["comfort", ts.to_str().unwrap(), "--column", "pitch_acc"],
+        tmp.path(),
+    );
+    let out = String::from_utf8_lossy(&text.stdout).into_owned();
+    assert!(out.contains("We") && out.contains("rad/s²"), "{out}");
+    // asked explicitly, the vertical analysis is still available
+    let o = trackride(
+        &[
+            "comfort",
+            ts.to_str().unwrap(),
+            "--column",
+            "pitch_acc",
+            "--signal",
+            "vertical",
+            "--json",
+        ],
+        tmp.path(),
+    );
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(j["aw_wk"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn a_run_into_a_used_directory_removes_what_it_did_not_write() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = trackride(
+        &[
+            "simulate",
+            "--duration",
+            "8",
+            "--plots",
+            "--report",
+            "--out",
+            "run",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let dir = tmp.path().join("run");
+    for f in ["psd.png", "fdp.svg", "report.html", "terrain.csv"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    std::fs::write(dir.join("my-notes.txt"), "keep me").unwrap();
+    let o = trackride(&["simulate", "--duration", "6", "--out", "run"], tmp.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in ["psd.png", "fdp.svg", "report.html", "terrain.csv"] {
+        assert!(!dir.join(f).exists(), "{f} is left from the earlier run");
+    }
+    assert!(dir.join("timeseries.csv").exists() && dir.join("summary.json").exists());
+    assert!(
+        dir.join("my-notes.txt").exists(),
+        "files the run does not own stay"
+    );
+}
+
+#[test]
+fn calibrate_names_its_fitted_scenarios_after_the_calibration() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cal = tmp.path().join("cal.toml");
+    std::fs::write(
+        &cal,
+        format!(
+            "name = \"quick\"\nseeds = [1]\n[optimizer]\nmax_evaluations = 2\n[[case]]\nname = \"A\"\nscenario = {:?}\n[[parameter]]\npath = \"driver.x_m\"\nmin = 1.0\nmax = 3.0\n[[target]]\ncase = \"A\"\nmetric = \"driver_acc_rms_g\"\nvalue = 0.2\n",
+            examples().join("paper-calibrated-case-a.toml").to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    let o = trackride(
+        &["calibrate", cal.to_str().unwrap(), "--out", "fit"],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let scenario: toml::Table = std::fs::read_to_string(tmp.path().join("fit/a-scenario.toml"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(scenario["name"].as_str(), Some("quick-a"));
+    assert_eq!(scenario["vehicle"].as_str(), Some("a-vehicle.toml"));
+    let vehicle: toml::Table = std::fs::read_to_string(tmp.path().join("fit/a-vehicle.toml"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        vehicle["name"]
+            .as_str()
+            .unwrap()
+            .ends_with("fitted by quick"),
+        "{}",
+        vehicle["name"]
+    );
+}
