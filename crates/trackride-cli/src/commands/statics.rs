@@ -10,6 +10,8 @@ use trackride_core::vehicle::{Side, Vehicle};
 
 #[derive(Serialize)]
 struct StationJson {
+    /// "L1" … (docs/OUTPUTS.md).
+    id: String,
     side: Side,
     station: usize,
     arm_angle_deg: f64,
@@ -46,6 +48,7 @@ fn to_json(v: &Vehicle, st: &StaticSolution) -> StaticJson {
             .stations
             .iter()
             .map(|s| StationJson {
+                id: s.id.to_string(),
                 side: s.id.side,
                 station: s.id.number,
                 arm_angle_deg: s.arm_angle_rad.to_degrees(),
