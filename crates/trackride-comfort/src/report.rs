@@ -8,7 +8,7 @@ use crate::fdp::{self, DurationBound};
 use crate::iso2631::{self, BasicMethodCheck, ComfortReaction, Weighting};
 use crate::spectrum::{Band, band_index, third_octave_bands};
 
-/// Nominal band range of the report's one-third-octave spectrum (issue 3: 0.5-80 Hz).
+/// Nominal band range of the report's one-third-octave spectrum: 0.5-80 Hz.
 pub const BANDS_F_MIN_HZ: f64 = 0.5;
 pub const BANDS_F_MAX_HZ: f64 = 80.0;
 

@@ -1,5 +1,5 @@
 //! `report::vertical_comfort` gathers every result for a driver's vertical acceleration; for a
-//! sine each value has a closed form, the JSON carries the keys the CLI promises (issue 3), and
+//! sine each value has a closed form, the JSON carries the keys the CLI promises (docs/OUTPUTS.md), and
 //! records that cannot support the full 0.5-80 Hz analysis say so or fail with a reason.
 
 use std::f64::consts::{PI, SQRT_2};

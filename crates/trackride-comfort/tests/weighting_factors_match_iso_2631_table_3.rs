@@ -1,7 +1,7 @@
 //! ISO 2631-1:1997 Table 3 prints the weighting factors (× 1000) at the nominal one-third-octave
 //! frequencies. `Weighting::magnitude` evaluates the ISO 8041-1 transfer functions; the printed
-//! three-figure values must agree within 1 % (the issue asks for 3 %; the largest deviation
-//! observed is 0.5 %, from the table's rounding).
+//! three-figure values must agree within 1 % (3 % would do for ride comfort; the largest
+//! deviation observed is 0.5 %, from the table's rounding).
 
 use trackride_comfort::iso2631::Weighting;
 
@@ -86,7 +86,7 @@ fn check(w: Weighting, table: &[(f64, f64)]) {
 #[test]
 fn wk_matches_table_3() {
     check(Weighting::Wk, &WK);
-    // The two values quoted in issue 3.
+    // Wk at 1 Hz and at 6.3 Hz to four figures.
     assert!((Weighting::Wk.magnitude(1.0) - 0.4825).abs() < 5e-4);
     assert!((Weighting::Wk.magnitude(6.3) - 1.054).abs() < 1e-3);
 }

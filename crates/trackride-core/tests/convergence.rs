@@ -1,4 +1,4 @@
-//! Convergence of the default integration settings (issue 2 point 4): tightening the default
+//! Convergence of the default integration settings: tightening the default
 //! adaptive method's tolerances ten times, or halving the RK4 step, changes each Table-2 RMS
 //! value by < 0.5 %.
 //!

@@ -1,4 +1,5 @@
-//! trackride-study: parametric studies over the trackride model (issue 4).
+//! trackride-study: parametric studies over the trackride model: sweeps, the paper's Table 2,
+//! calibration.
 //!
 //! - [`Study`]: a study file (`examples/study-*.toml`) expanded into cases, every case's
 //!   scenario and vehicle materialised and validated before anything runs; parameters are

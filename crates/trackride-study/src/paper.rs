@@ -1,5 +1,5 @@
 //! The paper's Sections 3.1-3.2: both pressure cases over the same seeds, Table 2 beside the
-//! published values with the ratio ours/paper, the acceptance checks of issue 4, and the data
+//! published values with the ratio ours/paper, the Table 2 checks, and the data
 //! and charts of Figs. 3-8 (bounce displacement at the CG and the driver, bounce acceleration
 //! PSD, FDP chart).
 
@@ -28,7 +28,8 @@ pub const TABLE2: [(&str, &str, f64, f64); 7] = [
     ("FDP exposure (h)", "fdp_exposure_hours", 24.0, 4.0),
 ];
 
-/// Tolerances of issue 4: RMS within ±30 %, peaks within ±50 %, FDP A ≥ 16 h and B ≤ 8 h.
+/// Tolerances of the Table 2 checks: RMS within ±30 %, peaks within ±50 %, FDP A ≥ 16 h and
+/// B ≤ 8 h.
 pub const RMS_TOLERANCE: f64 = 0.30;
 pub const PEAK_TOLERANCE: f64 = 0.50;
 pub const FDP_A_MIN_HOURS: f64 = 16.0;
@@ -147,7 +148,7 @@ pub fn run_case_observed(
     })
 }
 
-/// One acceptance check of issue 4.
+/// One Table 2 check.
 #[derive(Clone, Debug, Serialize)]
 pub struct Check {
     pub what: String,

@@ -1,4 +1,4 @@
-//! Statistics of long generated roads against the ISO 8608 law (MODEL.md §6, issue 2).
+//! Statistics of long generated roads against the ISO 8608 law (MODEL.md §6).
 //!
 //! A shaping-filter road is an Ornstein–Uhlenbeck process with correlation length 1/a ≈ 2.5 m;
 //! 50 km hold about 20 000 correlation lengths, so its sample variance has a relative standard

@@ -1,4 +1,4 @@
-//! Shared helpers for the integration tests: closed-form signals and seeded noise.
+//! Shared by the integration tests: closed-form signals and seeded noise.
 
 #![allow(dead_code)]
 

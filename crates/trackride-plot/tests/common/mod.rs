@@ -1,4 +1,4 @@
-//! Helpers shared by the integration tests: file checks and deterministic test signals.
+//! Shared by the integration tests: file checks and deterministic test signals.
 #![allow(dead_code)]
 
 use std::path::Path;
