@@ -28,7 +28,7 @@ pub use run_record::{
     read_run_record, read_terrain_record,
 };
 pub use run_report::{RunReportInputs, paper_case, run_report};
-pub use sweep_report::{SweepReportInputs, sweep_report};
+pub use sweep_report::{SweepReportInputs, sweep_report, sweep_warnings};
 
 /// The file name of a report in a run's or a study's directory.
 pub const REPORT_FILE: &str = "report.html";

@@ -5,6 +5,7 @@
 use crate::error::ReportError;
 use crate::html::{Cell, Page};
 use crate::numbers::sig;
+use crate::ride_checks::{RideFacts, ride_warnings};
 use trackride_plot::ChartTarget;
 use trackride_study::StudyLayout;
 use trackride_study::charts::{case_statistics, study_charts};
@@ -18,6 +19,47 @@ pub struct SweepReportInputs<'a> {
     pub rows: &'a [Row],
     /// The version of trackride making the report.
     pub version: &'a str,
+}
+
+/// The runs of a study in which the vehicle flies (its wheels off the ground more than half
+/// the time on average over the stations, as for a single run), said in one line; empty when
+/// none does.
+pub fn sweep_warnings(rows: &[Row]) -> Vec<String> {
+    let flying: Vec<String> = rows
+        .iter()
+        .filter(|r| r.status == "ok")
+        .filter_map(|r| {
+            let stations = r.summary.as_ref()?.get("stations")?.as_array()?;
+            let facts = RideFacts {
+                lift_off_shares: stations
+                    .iter()
+                    .map(|st| {
+                        (
+                            st.get("station")
+                                .and_then(|v| v.as_str())
+                                .unwrap_or_default()
+                                .to_string(),
+                            st.get("lift_off_share")
+                                .and_then(|v| v.as_f64())
+                                .unwrap_or(0.0),
+                        )
+                    })
+                    .collect(),
+                pitch_peak_rad: 0.0,
+                roll_peak_rad: 0.0,
+            };
+            (!ride_warnings(&facts).is_empty()).then(|| format!("case {} seed {}", r.case, r.seed))
+        })
+        .collect();
+    if flying.is_empty() {
+        return Vec::new();
+    }
+    vec![format!(
+        "in {} of {} runs the vehicle flies (its wheels off the ground more than half the time on average): {}. Their peaks are landings; try smoother roads or lower speeds for those cases.",
+        flying.len(),
+        rows.len(),
+        flying.join(", ")
+    )]
 }
 
 /// The report as one HTML document.
@@ -65,6 +107,9 @@ pub fn sweep_report(inputs: &SweepReportInputs) -> Result<String, ReportError> {
         ],
     ];
     page.table("identity", &["", ""], &identity);
+    for w in sweep_warnings(rows) {
+        page.warning(&w);
+    }
     let parameters: Vec<Vec<Cell>> = l
         .parameters
         .iter()
@@ -182,4 +227,47 @@ pub fn sweep_report(inputs: &SweepReportInputs) -> Result<String, ReportError> {
             inputs.version
         ),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::BTreeMap;
+
+    fn row(case: usize, shares: &[f64]) -> Row {
+        let stations: Vec<serde_json::Value> = shares
+            .iter()
+            .enumerate()
+            .map(|(k, s)| serde_json::json!({ "station": format!("L{}", k + 1), "lift_off_share": s }))
+            .collect();
+        Row {
+            case,
+            seed: 1,
+            key: String::new(),
+            fingerprint: String::new(),
+            parameters: BTreeMap::new(),
+            status: "ok".into(),
+            error: None,
+            metrics: BTreeMap::new(),
+            summary: Some(serde_json::json!({ "stations": stations })),
+            comfort: None,
+        }
+    }
+
+    #[test]
+    fn flying_runs_of_a_study_are_named() {
+        let rows = [
+            row(0, &[0.1, 0.2]),
+            row(1, &[0.9, 0.8]),
+            row(2, &[0.6, 0.3]),
+        ];
+        let w = sweep_warnings(&rows);
+        assert_eq!(w.len(), 1);
+        assert!(
+            w[0].contains("in 1 of 3 runs") && w[0].contains("case 1 seed 1"),
+            "{}",
+            w[0]
+        );
+        assert!(sweep_warnings(&rows[..1]).is_empty());
+    }
 }

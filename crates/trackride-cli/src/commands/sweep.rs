@@ -62,6 +62,9 @@ pub fn run(a: Args) -> Result<()> {
         out.display(),
         if a.no_charts { "" } else { " and chart-*.png" }
     );
+    for w in trackride_report::sweep_warnings(&r.rows) {
+        eprintln!("warning: {w}");
+    }
     if a.report {
         if r.complete {
             let page = super::report::write_sweep_report(&out, None)?;
