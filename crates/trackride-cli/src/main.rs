@@ -14,14 +14,19 @@ macro_rules! eprintln {
     ($($arg:tt)*) => { $crate::stdout::eprint(format_args!($($arg)*), true) };
 }
 
+mod attitude_peaks;
 mod charts;
+mod column_units;
 mod commands;
 mod decimal;
 mod files;
 mod interrupt;
 mod json_output;
 mod loading;
+mod progress;
 mod run_dir;
+mod run_files;
+mod run_inputs;
 mod stdout;
 mod timeseries;
 
@@ -42,7 +47,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run a scenario and write time histories and a summary (default: the paper's case A).
+    /// Run a scenario and write time histories and a summary (default: the paper's case A, calibrated road).
     Simulate(commands::simulate::Args),
     /// Static equilibrium of a vehicle on flat ground: per-station table and hull attitude.
     Static {
@@ -54,7 +59,7 @@ enum Command {
     },
     /// Generate a scenario's terrain, write the raw and enveloped profiles, report their statistics.
     Terrain(commands::terrain::Args),
-    /// Ride comfort of a measured or simulated vertical acceleration in a CSV file.
+    /// Ride comfort of a measured or simulated acceleration in a CSV file: vertical, or pitch, roll, yaw.
     Comfort(commands::comfort::Args),
     /// Draw the charts of a simulation from its timeseries.csv.
     Plot(commands::plot::Args),
@@ -70,12 +75,26 @@ enum Command {
     Modes(commands::modes::Args),
     /// Compare the paper formulation with the independent multibody (Lagrange) formulation on a scenario.
     Validate(commands::validate::Args),
-    /// Time the model (case A by default) against the naive baseline; accuracy-cost curve, sweep scaling.
+    /// Time the model (the calibrated case A by default) against the naive baseline; accuracy-cost curve, sweep scaling.
     Bench(commands::bench::Args),
+    /// Write the self-contained report.html of a run's or a study's output directory.
+    Report(commands::report::Args),
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // Every error, argument errors included, exits with status 1 (README); help and version
+    // are not errors.
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
     interrupt::install();
     let result = match cli.command {
         Command::Simulate(a) => commands::simulate::run(a),
@@ -90,6 +109,7 @@ fn main() -> ExitCode {
         Command::Modes(a) => commands::modes::run(a),
         Command::Validate(a) => commands::validate::run(a),
         Command::Bench(a) => commands::bench::run(a),
+        Command::Report(a) => commands::report::run(a),
     };
     let printed = stdout::finish();
     match (result, printed) {

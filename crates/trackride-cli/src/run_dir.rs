@@ -9,8 +9,10 @@
 //! Temporary directories of runs that died (kill -9) are removed by the next run into the same
 //! place; those of a run stopped by SIGINT or SIGTERM by the run itself ([`crate::interrupt`]).
 //!
-//! The directory belongs to the run: a directory that holds anything else than the outputs of
-//! a trackride run is refused rather than replaced.
+//! A directory that holds anything else than the outputs of a trackride run, and was not made
+//! by one, is refused rather than replaced. Files a user adds to a run directory later (notes,
+//! an analysis) are carried over into each new run's outputs; the run's own files (the CSV and
+//! JSON outputs, charts, `report.html`) are replaced, and those the new run does not write go.
 
 use crate::interrupt;
 use anyhow::{Context, Result, anyhow};
@@ -23,8 +25,10 @@ pub const MARKER: &str = ".trackride-run";
 
 /// Names a run directory written before the marker existed may hold.
 fn is_run_output(name: &str) -> bool {
-    matches!(name, "timeseries.csv" | "summary.json" | "terrain.csv")
-        || name.ends_with(".png")
+    matches!(
+        name,
+        "timeseries.csv" | "summary.json" | "terrain.csv" | "report.html"
+    ) || name.ends_with(".png")
         || name.ends_with(".svg")
         || (name.starts_with('.') && name.contains(".tmp-"))
 }
@@ -139,6 +143,12 @@ impl RunDir {
                 return Ok(None);
             }
             check_replaceable(&self.target)?;
+            carry_over(&self.target, &self.tmp).with_context(|| {
+                format!(
+                    "cannot keep the files in {} that are not a run's outputs",
+                    self.target.display()
+                )
+            })?;
             match exchange(&self.tmp, &self.target) {
                 Ok(()) => Ok(Some(self.tmp.clone())),
                 Err(_) => {
@@ -268,6 +278,49 @@ fn check_replaceable(target: &Path) -> Result<()> {
             target.display()
         )),
     }
+}
+
+/// Link (or copy) into the new outputs `to` everything in the previous ones `from` that is not
+/// a run's output and that this run did not write, so a user's notes or analyses in a run
+/// directory survive the swap. The previous directory is left as it was: if the run dies
+/// before the swap, nothing is lost.
+fn carry_over(from: &Path, to: &Path) -> std::io::Result<()> {
+    for entry in fs::read_dir(from)? {
+        let entry = entry?;
+        let name = entry.file_name();
+        let text = name.to_string_lossy();
+        let kind = entry.file_type()?;
+        let dest = to.join(&name);
+        if text == MARKER || is_run_output(&text) || fs::symlink_metadata(&dest).is_ok() {
+            continue;
+        }
+        copy_entry(&entry.path(), &dest, kind)?;
+    }
+    Ok(())
+}
+
+/// A hard link of a file (a copy across file systems), a new symlink of a symlink, and a new
+/// directory of links of a directory's contents.
+fn copy_entry(from: &Path, to: &Path, kind: fs::FileType) -> std::io::Result<()> {
+    if kind.is_symlink() {
+        #[cfg(unix)]
+        return std::os::unix::fs::symlink(fs::read_link(from)?, to);
+        #[cfg(not(unix))]
+        return fs::copy(from, to).map(|_| ());
+    }
+    if kind.is_dir() {
+        fs::create_dir(to)?;
+        for entry in fs::read_dir(from)? {
+            let entry = entry?;
+            copy_entry(
+                &entry.path(),
+                &to.join(entry.file_name()),
+                entry.file_type()?,
+            )?;
+        }
+        return Ok(());
+    }
+    fs::hard_link(from, to).or_else(|_| fs::copy(from, to).map(|_| ()))
 }
 
 /// Remove the temporary directories `.NAME.tmp-*` (and `.NAME.tmp-*.old-*`) in `parent`.

@@ -45,9 +45,18 @@ pub struct TimeseriesCsv {
 }
 
 impl TimeseriesCsv {
-    /// A file for the columns of `layout` (`SeriesLayout::new` of the run's vehicle).
-    pub fn create(mut file: OutputFile, layout: SeriesLayout) -> Result<TimeseriesCsv> {
+    /// A file for the columns of `layout` (`SeriesLayout::with_control` of the run); with
+    /// `units_row`, a second line gives each column's unit (docs/OUTPUTS.md).
+    pub fn create(
+        mut file: OutputFile,
+        layout: SeriesLayout,
+        units_row: bool,
+    ) -> Result<TimeseriesCsv> {
         writeln!(file.writer(), "{}", layout.names().join(",")).map_err(|e| file.error(e))?;
+        if units_row {
+            let units = crate::column_units::units_row(layout.names()).join(",");
+            writeln!(file.writer(), "{units}").map_err(|e| file.error(e))?;
+        }
         let columns = layout.len();
         let (full, batches) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT);
         let (recycle, empty) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT + 2);
@@ -188,7 +197,8 @@ mod tests {
         let path = run.join("t.csv");
         let layout = paper_layout();
         let mut csv =
-            TimeseriesCsv::create(run.create_file("t.csv").unwrap(), layout.clone()).unwrap();
+            TimeseriesCsv::create(run.create_file("t.csv").unwrap(), layout.clone(), false)
+                .unwrap();
         let rows = BATCH_ROWS * 2 + 7;
         for i in 0..rows {
             let x = i as f64;
@@ -262,7 +272,7 @@ mod tests {
             std::path::Path::new("/dev/full"),
             run.shown("timeseries.csv"),
         );
-        let mut csv = TimeseriesCsv::create(full, paper_layout()).unwrap();
+        let mut csv = TimeseriesCsv::create(full, paper_layout(), false).unwrap();
         csv.batch
             .extend(std::iter::repeat_n(1.0, BATCH_ROWS * 2 * COLUMNS));
         csv.send();
@@ -319,7 +329,7 @@ mod tests {
             let t0 = std::time::Instant::now();
             let run = RunDir::create(&dir.path().join(format!("{i}"))).unwrap();
             let file = run.create_file("timeseries.csv").unwrap();
-            let mut csv = TimeseriesCsv::create(file, layout.clone()).unwrap();
+            let mut csv = TimeseriesCsv::create(file, layout.clone(), false).unwrap();
             for batch in values.chunks(BATCH_ROWS * COLUMNS) {
                 csv.batch.extend_from_slice(batch);
                 csv.send();

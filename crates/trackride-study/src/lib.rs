@@ -1,4 +1,5 @@
-//! trackride-study: parametric studies over the trackride model.
+//! trackride-study: parametric studies over the trackride model: sweeps, the paper's Table 2,
+//! calibration.
 //!
 //! - [`Study`]: a study file (`examples/study-*.toml`) expanded into cases, every case's
 //!   scenario and vehicle materialised and validated before anything runs; parameters are
@@ -13,6 +14,7 @@ pub mod charts;
 pub mod error;
 pub mod input_file;
 pub mod inputs;
+pub mod layout;
 pub mod metrics;
 pub mod nelder_mead;
 pub mod paper;
@@ -26,6 +28,7 @@ pub mod sweep;
 
 pub use error::StudyError;
 pub use inputs::{BaseInputs, Materialised, Reader, read_file};
+pub use layout::StudyLayout;
 pub use param_path::{FileKind, ParamPath};
 pub use plan::{Case, Parameter, Study};
 pub use progress::ProgressMode;

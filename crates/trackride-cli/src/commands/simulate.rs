@@ -1,10 +1,13 @@
 //! `trackride simulate [SCENARIO]`: run, write `timeseries.csv` and `summary.json`, print the
 //! Table-2 style summary.
 
+use crate::attitude_peaks::AttitudePeaks;
 use crate::charts::{self, ChartChannels};
 use crate::json_output;
 use crate::loading::{self, DEFAULT_SCENARIO};
+use crate::progress::RunProgress;
 use crate::run_dir::RunDir;
+use crate::run_inputs;
 use crate::timeseries::TimeseriesCsv;
 use anyhow::{Result, anyhow};
 use serde_json::json;
@@ -12,13 +15,15 @@ use std::path::PathBuf;
 use std::time::Instant;
 use trackride_core::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
+use trackride_report::RideFacts;
 use trackride_scenario::spec::ranges;
 use trackride_scenario::{ModelKind, ScenarioRun, SeriesLayout};
 use trackride_terrain::spec::{EnvelopeKind, EnvelopeSpec};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario file (TOML); default: the paper's case A (examples/paper-case-a.toml, built in).
+    /// Scenario file (TOML); default: the paper's case A as its Table 2 reports it
+    /// (examples/paper-calibrated-case-a.toml, built in).
     scenario: Option<PathBuf>,
     /// Output directory, replaced whole by the run [default: out/<scenario name>].
     #[arg(long)]
@@ -47,6 +52,34 @@ pub struct Args {
     /// Equations of motion, overriding the scenario's `model`.
     #[arg(long, value_enum)]
     model: Option<ModelArg>,
+    /// Also write report.html (with terrain.csv): a self-contained page of the run.
+    #[arg(long)]
+    report: bool,
+    /// Put a row of units under the header of timeseries.csv.
+    #[arg(long)]
+    units_row: bool,
+}
+
+impl Args {
+    /// The overriding flags as given, for `summary.json`.
+    fn overrides(&self) -> serde_json::Map<String, serde_json::Value> {
+        let mut m = serde_json::Map::new();
+        let mut put = |flag: &str, v: Option<String>| {
+            if let Some(v) = v {
+                m.insert(flag.into(), json!(v));
+            }
+        };
+        put(
+            "--terrain-file",
+            self.terrain_file.as_ref().map(|p| p.display().to_string()),
+        );
+        put("--envelope", self.envelope.map(|e| e.name().to_string()));
+        put("--duration", self.duration.map(|x| x.to_string()));
+        put("--speed-kmh", self.speed_kmh.map(|x| x.to_string()));
+        put("--seed", self.seed.map(|x| x.to_string()));
+        put("--model", self.model.map(|m| m.name().to_string()));
+        m
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -64,6 +97,13 @@ impl ModelArg {
             ModelArg::Multibody => ModelKind::Multibody,
         }
     }
+
+    fn name(self) -> &'static str {
+        match self {
+            ModelArg::Paper => "paper",
+            ModelArg::Multibody => "multibody",
+        }
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -71,6 +111,16 @@ enum EnvelopeArg {
     None,
     MovingAverage,
     Disc,
+}
+
+impl EnvelopeArg {
+    fn name(self) -> &'static str {
+        match self {
+            EnvelopeArg::None => "none",
+            EnvelopeArg::MovingAverage => "moving-average",
+            EnvelopeArg::Disc => "disc",
+        }
+    }
 }
 
 /// An override within the range of the scenario key it replaces.
@@ -153,13 +203,18 @@ pub fn run(a: Args) -> Result<()> {
     let out = RunDir::create(&out_path)?;
     let series =
         SeriesLayout::with_control(&run.prepared().vehicle, run.vehicle.controller.as_ref());
-    let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series)?;
+    let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series, a.units_row)?;
     let mut channels = ChartChannels::default();
+    let mut watch = (
+        AttitudePeaks::new(stats_from),
+        RunProgress::new(sc.duration_s),
+    );
     let t_run = Instant::now();
     let result = {
-        let mut observers = (&mut csv, a.plots.then_some(&mut channels));
+        let mut observers = (&mut watch, (&mut csv, a.plots.then_some(&mut channels)));
         run.integrate(&mut observers)
     };
+    watch.1.finish();
     let integrated = result.map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
     let run_s = t_run.elapsed().as_secs_f64();
     let realtime_factor = sc.duration_s / run_s;
@@ -197,11 +252,27 @@ pub fn run(a: Args) -> Result<()> {
     obj.insert("seed".into(), json!(sc.terrain.seed));
     obj.insert("model".into(), json!(sc.model));
     obj.insert("terrain".into(), l.terrain_description(&run.profiles));
+    obj.insert(
+        "inputs".into(),
+        run_inputs::describe(&l, &name, a.overrides()),
+    );
     let control = trackride_scenario::control::ControlReport::of(&run.vehicle);
     if let Some(c) = &control {
         obj.insert("control".into(), serde_json::to_value(c)?);
     }
     obj.insert("realtime_factor".into(), json!(realtime_factor));
+    obj.insert("pitch_peak_rad".into(), json!(watch.0.pitch_rad));
+    obj.insert("roll_peak_rad".into(), json!(watch.0.roll_rad));
+    let warnings = trackride_report::ride_warnings(&RideFacts {
+        lift_off_shares: summary
+            .stations
+            .iter()
+            .map(|c| (c.station.clone(), c.lift_off_share))
+            .collect(),
+        pitch_peak_rad: watch.0.pitch_rad,
+        roll_peak_rad: watch.0.roll_rad,
+    });
+    obj.insert("warnings".into(), json!(warnings));
     obj.insert(
         "wall_time_s".into(),
         json!({ "terrain": terrain_s, "integration": run_s, "comfort": post_s }),
@@ -222,7 +293,15 @@ pub fn run(a: Args) -> Result<()> {
         Vec::new()
     };
     out.write("summary.json", text.as_bytes())?;
+    if a.report {
+        let terrain = out.create_file("terrain.csv")?;
+        crate::run_files::write_terrain_csv(terrain, &run.profiles)?;
+        super::report::write_run_report(out.path(), &out_path, None)?;
+    }
     out.commit()?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
 
     if a.json {
         println!("{text}");
@@ -354,8 +433,13 @@ pub fn run(a: Args) -> Result<()> {
         terrain_s * 1e3
     );
     println!(
-        "  wrote {}/timeseries.csv and summary.json",
-        out_path.display()
+        "  wrote {}/timeseries.csv, summary.json{}",
+        out_path.display(),
+        if a.report {
+            ", terrain.csv and report.html"
+        } else {
+            ""
+        }
     );
     if !charts.is_empty() {
         println!(

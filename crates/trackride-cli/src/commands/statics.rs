@@ -11,7 +11,7 @@ use trackride_core::vehicle::{Side, Vehicle};
 
 #[derive(Serialize)]
 struct StationJson {
-    /// The station's name ("L1").
+    /// The station's name ("L1"; docs/OUTPUTS.md).
     id: String,
     side: Side,
     station: usize,
