@@ -19,6 +19,9 @@ pub struct Actuators {
     /// τ: the first-order time constant with which the applied command follows the demand,
     /// s (0: at once).
     pub lag_s: f64,
+    /// How often the controller reads the state and updates its demands, Hz, holding them in
+    /// between; None: at every evaluation of the equations.
+    pub update_rate_hz: Option<f64>,
 }
 
 /// A law at some stations of a vehicle.
@@ -111,25 +114,49 @@ impl Controller for StationController {
         z.fill(self.at_rest());
     }
 
-    fn actuate(&self, _t: f64, y: &[f64], z: &[f64], actuation: &mut Actuation, dz: &mut [f64]) {
-        let lag = self.actuators.lag_s;
-        let active = self.law.is_active();
+    fn update_rate_hz(&self) -> Option<f64> {
+        self.actuators.update_rate_hz
+    }
+
+    fn demand(&self, _t: f64, y: &[f64], demand: &mut [f64]) -> u64 {
+        let a = &self.actuators;
+        // a semi-active law's switch moves the coefficient only when the bounds leave it room
+        let switching = !self.law.is_active() && a.c_min_n_s_per_m < a.c_max_n_s_per_m;
         let mut switches = 0u64;
         for (k, g) in self.geometry.iter().enumerate() {
+            if !self.controlled[k] {
+                continue;
+            }
+            let v = g.velocities(y, self.dof, k);
+            demand[k] = self.clipped(self.law.demand(k, y, &v));
+            if switching {
+                switches |= (self.law.switch_state(&v) & 3) << (2 * k);
+            }
+        }
+        switches
+    }
+
+    fn apply(&self, demand: &[f64], z: &[f64], actuation: &mut Actuation, dz: &mut [f64]) {
+        let lag = self.actuators.lag_s;
+        let active = self.law.is_active();
+        for k in 0..self.controlled.len() {
             if !self.controlled[k] {
                 if lag > 0.0 {
                     dz[k] = 0.0;
                 }
                 continue;
             }
-            let v = g.velocities(y, self.dof, k);
-            let demand = self.clipped(self.law.demand(k, y, &v));
-            switches |= (self.law.switch_state(&v) & 3) << (2 * k);
             let applied = if lag > 0.0 {
-                dz[k] = (demand - z[k]) / lag;
-                z[k]
+                dz[k] = (demand[k] - z[k]) / lag;
+                // the lag's state stays within the limits up to the integrator's error; the
+                // applied command does exactly, so a semi-active damper never adds energy
+                self.clipped(if active {
+                    Demand::Force(z[k])
+                } else {
+                    Demand::Damping(z[k])
+                })
             } else {
-                demand
+                demand[k]
             };
             if active {
                 actuation.set_force(k, applied);
@@ -137,6 +164,5 @@ impl Controller for StationController {
                 actuation.set_damping(k, applied);
             }
         }
-        actuation.switches = switches;
     }
 }

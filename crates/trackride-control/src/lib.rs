@@ -39,7 +39,7 @@ mod small_sylvester;
 
 pub use controller::{Actuators, StationController};
 pub use cost::QuadraticCost;
-pub use design::{LqrDesign, LqrWeights, design_lqr};
+pub use design::{LqrDesign, LqrWeights, design_lqr, release_cost};
 pub use error::{ControlError, NoSolutionReason, SchurError};
 pub use lqr::{LqrSolution, cost_matrix, lqr};
 pub use lyapunov::solve_continuous_lyapunov;

@@ -127,16 +127,25 @@ impl StationGeometry {
     }
 }
 
-/// A control law in the loop: at every evaluation it sees the vehicle's deviation state y and
-/// its own states z (e.g. the lag of a variable damper), and commands the stations. Its states
-/// are integrated with the vehicle's.
+/// A control law in the loop. It reads the vehicle's deviation state y and sets a demand per
+/// station (`demand`), either at every evaluation (continuous) or at a fixed update rate with
+/// the demands held in between, as a digital controller samples and holds; the demands then
+/// command the stations through the controller's own states z (e.g. the lag of a variable
+/// damper), which are integrated with the vehicle's (`apply`).
 pub trait Controller: Sync {
     /// The number of the controller's own states.
     fn states(&self) -> usize;
     /// Their values at the start (the vehicle at rest).
     fn initial_states(&self, z: &mut [f64]);
-    /// The commands at time `t` for the vehicle state `y` and own states `z`, and dz/dt.
-    fn actuate(&self, t: f64, y: &[f64], z: &[f64], actuation: &mut Actuation, dz: &mut [f64]);
+    /// Updates per second, Hz: the law reads the state at t = i / rate and its demands hold
+    /// until the next update; None: it reads the state at every evaluation.
+    fn update_rate_hz(&self) -> Option<f64>;
+    /// The demand at each station (one value per station) for the vehicle state `y` at `t`,
+    /// and the law's switching state (bits the integrator shortens steps across, for a law
+    /// read at every evaluation).
+    fn demand(&self, t: f64, y: &[f64], demand: &mut [f64]) -> u64;
+    /// The commands from the demands and the own states `z`, and dz/dt.
+    fn apply(&self, demand: &[f64], z: &[f64], actuation: &mut Actuation, dz: &mut [f64]);
 }
 
 #[cfg(test)]

@@ -212,6 +212,10 @@ struct Driven<'a, const N: usize, const D: usize, const S: usize, const T: usize
     heights: [f64; N],
     qdd: [f64; D],
     stations: StationRecords,
+    /// The controller's demands: held between its updates, or the last evaluation's.
+    demand: [f64; N],
+    /// The controller's update rate, if it samples and holds.
+    update_rate_hz: Option<f64>,
 }
 
 impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<'a, N, D, S, T> {
@@ -244,6 +248,25 @@ impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<
             heights: [0.0; N],
             qdd: [0.0; D],
             stations: StationRecords::new(N),
+            demand: [0.0; N],
+            update_rate_hz: controller.and_then(|c| c.update_rate_hz()),
+        }
+    }
+
+    /// A sampling controller's update at `t`: it reads the state and sets the demands held
+    /// until the next one.
+    fn update_controller(&mut self, t: f64, y: &[f64; T]) {
+        if let (Some(c), Some(_)) = (self.controller, self.update_rate_hz) {
+            c.demand(t, &y[..S], &mut self.demand);
+        }
+    }
+
+    /// Time of the controller's update `i`, s (computed as the output times are, so that an
+    /// update and an output sample at the same instant have the same time).
+    fn update_time_s(&self, i: u64) -> f64 {
+        match self.update_rate_hz {
+            Some(rate) => output_time_s(i, rate),
+            None => f64::INFINITY,
         }
     }
 
@@ -305,7 +328,11 @@ impl<const N: usize, const D: usize, const S: usize, const T: usize> OdeSystem<T
         let (vehicle, own) = y.split_at(S);
         let mut input = Excitation::road(&self.heights);
         if let Some(c) = self.controller {
-            c.actuate(t, vehicle, own, &mut self.actuation, &mut dy[S..]);
+            self.actuation.switches = match self.update_rate_hz {
+                Some(_) => 0,
+                None => c.demand(t, vehicle, &mut self.demand),
+            };
+            c.apply(&self.demand, own, &mut self.actuation, &mut dy[S..]);
             input.actuation = Some(&self.actuation);
         }
         self.model
@@ -436,16 +463,44 @@ pub fn free_motion(
     integrator: IntegratorChoice,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
-    for_station_count!(model.layout().count(), |N, L, D, S, C| {
-        let mut sys = Driven::<N, D, S, S>::new(model, None, None, 0.0);
+    let p = RunParameters {
+        speed_m_s: 0.0,
+        duration_s,
+        output_rate_hz: rate_hz,
+        integrator,
+    };
+    free_motion_controlled(model, None, y0, &p, observer)
+}
+
+/// [`free_motion`] under `controller` (its own states start where it says), with the
+/// duration, sample rate and integrator of `p` (its speed is not used).
+pub fn free_motion_controlled(
+    model: &dyn Formulation,
+    controller: Option<&dyn Controller>,
+    y0: &[f64],
+    p: &RunParameters,
+    observer: &mut dyn Observer,
+) -> Result<RunStats, SimulationError> {
+    let states = controller.map_or(0, |c| c.states());
+    let n = model.layout().count();
+    assert!(
+        states == 0 || states == n,
+        "a controller has no states or one a station"
+    );
+    for_station_count!(n, |N, L, D, S, C| {
         let y: [f64; S] = y0.try_into().expect("the state holds 2 (3 + 2n) values");
-        let p = RunParameters {
-            speed_m_s: 0.0,
-            duration_s,
-            output_rate_hz: rate_hz,
-            integrator,
-        };
-        drive(&mut sys, y, &p, observer)
+        if states == 0 {
+            let mut sys = Driven::<N, D, S, S>::new(model, controller, None, 0.0);
+            drive(&mut sys, y, p, observer)
+        } else {
+            let mut sys = Driven::<N, D, S, C>::new(model, controller, None, 0.0);
+            let mut z = [0.0; C];
+            z[..S].copy_from_slice(&y);
+            controller
+                .expect("states come from a controller")
+                .initial_states(&mut z[S..]);
+            drive(&mut sys, z, p, observer)
+        }
     })
 }
 
@@ -457,6 +512,7 @@ fn drive<const N: usize, const D: usize, const S: usize, const T: usize>(
 ) -> Result<RunStats, SimulationError> {
     let (duration_s, rate_hz, integrator) = (p.duration_s, p.output_rate_hz, p.integrator);
     let mut dy = [0.0; T];
+    sys.update_controller(0.0, &y);
     sys.rhs(0.0, &y, &mut dy)
         .map_err(|e| sys.error(IntegrationError::System(e)))?;
     observer.observe(&sys.sample(0.0, &y));
@@ -498,12 +554,39 @@ fn march<I: Integrator<T>, const N: usize, const D: usize, const S: usize, const
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
+    let mut update = 1;
+    let mut extra_evaluations = 0;
     for i in 0..n_out {
-        let (t0, t1) = (output_time_s(i, rate_hz), output_time_s(i + 1, rate_hz));
-        int.advance(sys, t0, t1, y, dy).map_err(|e| sys.error(e))?;
-        observer.observe(&sys.sample(t1, y));
+        let (mut t0, t1) = (output_time_s(i, rate_hz), output_time_s(i + 1, rate_hz));
+        // a sampling controller's updates end steps; one at the sample's time comes after
+        // the sample, which sees the demands held until then
+        loop {
+            let t_update = sys.update_time_s(update);
+            if t_update > t1 {
+                break;
+            }
+            if t0 < t_update {
+                int.advance(sys, t0, t_update, y, dy)
+                    .map_err(|e| sys.error(e))?;
+            }
+            if t_update == t1 {
+                observer.observe(&sys.sample(t1, y));
+            }
+            sys.update_controller(t_update, y);
+            sys.rhs(t_update, y, dy)
+                .map_err(|e| sys.error(IntegrationError::System(e)))?;
+            extra_evaluations += 1;
+            update += 1;
+            t0 = t_update;
+        }
+        if t0 < t1 {
+            int.advance(sys, t0, t1, y, dy).map_err(|e| sys.error(e))?;
+            observer.observe(&sys.sample(t1, y));
+        }
     }
-    Ok(int.stats())
+    let mut stats = int.stats();
+    stats.rhs_evaluations += extra_evaluations;
+    Ok(stats)
 }
 
 /// `march_dense` in the AVX2 build where the CPU has it: the integrator's sums over the
@@ -559,15 +642,20 @@ fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T:
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
-    let t_stop = output_time_s(n_out, rate_hz);
+    let t_end = output_time_s(n_out, rate_hz);
     let (mut y_out, mut dy_out) = ([0.0; T], [0.0; T]);
     let mut sample_evaluations = 0;
     let mut t = 0.0;
     let mut next = 1;
+    // a sampling controller's next update: steps end there
+    let mut update = 1;
+    let mut t_update = sys.update_time_s(update);
+    let mut update_evaluations = 0;
     while next <= n_out {
         let t_new = int
-            .step(sys, t, t_stop, &mut y, &mut dy)
+            .step(sys, t, t_end.min(t_update), &mut y, &mut dy)
             .map_err(|e| sys.error(e))?;
+        let updates_here = t_new == t_update;
         // the system still holds its outputs at (t_new, y) from the step's last stage
         let mut holds_step_end = true;
         while next <= n_out {
@@ -592,10 +680,20 @@ fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T:
             }
             next += 1;
         }
+        if updates_here {
+            // the new demands act from this instant (a sample here, taken above, sees those
+            // held until now, as it would through any lag of the controlled element)
+            sys.update_controller(t_new, &y);
+            sys.rhs(t_new, &y, &mut dy)
+                .map_err(|e| sys.error(IntegrationError::System(e)))?;
+            update_evaluations += 1;
+            update += 1;
+            t_update = sys.update_time_s(update);
+        }
         t = t_new;
     }
     let mut stats = int.stats();
-    stats.rhs_evaluations += sample_evaluations;
+    stats.rhs_evaluations += sample_evaluations + update_evaluations;
     stats.output_evaluations = sample_evaluations;
     Ok(stats)
 }

@@ -10,6 +10,9 @@ use serde::Serialize;
 use std::f64::consts::PI;
 use trackride_core::vehicle::{Layout, Vehicle};
 
+/// Largest |Im ω²| / Re ω² of an undamped eigenvalue taken as a mode (see `modal_analysis`).
+const UNDAMPED_IMAGINARY_SHARE: f64 = 1e-3;
+
 type C64 = Complex<f64>;
 
 /// Diagonal kinetic-energy weights of the 3 + 2n coordinates, used to label mode shapes:
@@ -299,13 +302,16 @@ pub fn modal_analysis(lin: &Linearisation, w: &ModalInertia) -> Result<ModalAnal
         })
         .collect();
 
-    // undamped: M⁻¹K = -∂q̈/∂q
+    // undamped: M⁻¹K = -∂q̈/∂q. The paper's equations are force balances, not a Lagrangian,
+    // so M⁻¹K is not symmetric: two nearly equal wheel-hop frequencies can couple into a pair
+    // with a small imaginary part (4e-5 of the real part measured on a two-axle vehicle), as
+    // can a state feedback's position gains; ω² is then the real part.
     let k = -lin.stiffness_block();
     let mut omega2: Vec<C64> = eigenvalues(&k)?;
     omega2.sort_by(|x, y| x.re.total_cmp(&y.re));
     if let Some(bad) = omega2
         .iter()
-        .find(|l| l.re <= 0.0 || l.im.abs() > 1e-6 * l.re.abs())
+        .find(|l| l.re <= 0.0 || l.im.abs() > UNDAMPED_IMAGINARY_SHARE * l.re.abs())
     {
         return Err(LinearError::LinearAlgebra(format!(
             "M⁻¹K has the eigenvalue {bad}: the equilibrium is not a stable minimum"

@@ -1,6 +1,8 @@
 //! The `[control]` table of a scenario (MODEL.md §10): which law at which stations, with its
 //! gains and the limits of its dampers or actuators. Absent, or `law = "passive"`: the
-//! passive vehicle. Each law takes its own keys; keys of other laws are errors.
+//! passive vehicle. Each law takes its own keys; keys of other laws are checked against their
+//! ranges and otherwise not used (a study can then switch `control.law` alone), and the run
+//! names them (`ignored_keys`).
 
 use serde::{Deserialize, Serialize};
 use trackride_control::laws::{ActiveSkyhook, Groundhook, Hybrid, Law, OnOffSkyhook, Skyhook};
@@ -60,6 +62,10 @@ pub struct ControlSpec {
     /// Active laws: the actuator's largest force, N.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub force_max_n: Option<f64>,
+    /// How often the controller reads the state and updates its demands, Hz, holding them in
+    /// between (default `DEFAULT_UPDATE_RATE_HZ`); 0: at every evaluation of the equations.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub update_rate_hz: Option<f64>,
     #[serde(default)]
     pub stations: StationsSpec,
     /// LQR weights: per (m/s²)² of driver acceleration, per m² of wheel travel, per N² of
@@ -81,7 +87,13 @@ pub mod ranges {
     pub const FORCE_MAX_N: Range = Range::new(1.0, 1.0e7, "N");
     pub const WEIGHT: Range = Range::new(0.0, 1.0e12, "");
     pub const FORCE_WEIGHT: Range = Range::new(1e-20, 1.0e12, "");
+    /// A controller's update rate (0 stands for continuous and is accepted besides).
+    pub const UPDATE_RATE_HZ: Range = Range::new(10.0, 1.0e5, "Hz");
 }
+
+/// The controller's update rate when the table does not give one, Hz: a digital semi-active
+/// damper controller's usual rate, and fast against the wheel-hop modes (10-25 Hz).
+pub const DEFAULT_UPDATE_RATE_HZ: f64 = 1000.0;
 
 /// A validated `[control]` table, before it meets a vehicle.
 #[derive(Clone, Debug, PartialEq)]
@@ -93,6 +105,8 @@ pub struct Control {
     pub actuators: Actuators,
     pub stations: StationsSpec,
     pub weights: LqrWeights,
+    /// Keys given that the law does not use.
+    pub ignored_keys: Vec<&'static str>,
 }
 
 /// The keys each law takes.
@@ -104,12 +118,14 @@ fn keys_of(law: LawKind) -> &'static [&'static str] {
             "c_min_n_s_per_m",
             "c_max_n_s_per_m",
             "lag_s",
+            "update_rate_hz",
         ],
         LawKind::Groundhook => &[
             "c_ground_n_s_per_m",
             "c_min_n_s_per_m",
             "c_max_n_s_per_m",
             "lag_s",
+            "update_rate_hz",
         ],
         LawKind::Hybrid => &[
             "hybrid_sigma",
@@ -118,12 +134,19 @@ fn keys_of(law: LawKind) -> &'static [&'static str] {
             "c_min_n_s_per_m",
             "c_max_n_s_per_m",
             "lag_s",
+            "update_rate_hz",
         ],
-        LawKind::OnOffSkyhook => &["c_min_n_s_per_m", "c_max_n_s_per_m", "lag_s"],
-        LawKind::ActiveSkyhook => &["c_sky_n_s_per_m", "force_max_n", "lag_s"],
+        LawKind::OnOffSkyhook => &[
+            "c_min_n_s_per_m",
+            "c_max_n_s_per_m",
+            "lag_s",
+            "update_rate_hz",
+        ],
+        LawKind::ActiveSkyhook => &["c_sky_n_s_per_m", "force_max_n", "lag_s", "update_rate_hz"],
         LawKind::Lqr => &[
             "force_max_n",
             "lag_s",
+            "update_rate_hz",
             "lqr_weight_driver_acc",
             "lqr_weight_travel",
             "lqr_weight_force",
@@ -167,26 +190,26 @@ impl ControlSpec {
             ("lqr_weight_driver_acc", self.lqr_weight_driver_acc),
             ("lqr_weight_travel", self.lqr_weight_travel),
             ("lqr_weight_force", self.lqr_weight_force),
-            ("", None),
+            ("update_rate_hz", self.update_rate_hz),
         ]
     }
 
     pub fn validate(&self) -> Result<Control, SpecError> {
         let law = self.law;
         let allowed = keys_of(law);
+        let mut ignored_keys = Vec::new();
         for (name, value) in self.values() {
             let Some(x) = value else { continue };
             if !allowed.contains(&name) {
-                return Err(SpecError::new(
-                    key(name),
-                    format!("does not apply to the law `{}`", law_name(law)),
-                ));
+                ignored_keys.push(name);
             }
             let range = match name {
                 "hybrid_sigma" => ranges::SIGMA,
                 "lag_s" => ranges::LAG_S,
                 "force_max_n" => ranges::FORCE_MAX_N,
                 "lqr_weight_force" => ranges::FORCE_WEIGHT,
+                "update_rate_hz" if x == 0.0 => continue,
+                "update_rate_hz" => ranges::UPDATE_RATE_HZ,
                 n if n.starts_with("lqr_weight") => ranges::WEIGHT,
                 _ => ranges::DAMPING_N_S_PER_M,
             };
@@ -201,10 +224,7 @@ impl ControlSpec {
             }
         }
         if law == LawKind::Passive && self.stations != StationsSpec::default() {
-            return Err(SpecError::new(
-                "control.stations",
-                "does not apply to the law `passive`",
-            ));
+            ignored_keys.push("stations");
         }
         if let StationsSpec::All(s) = &self.stations
             && s != "all"
@@ -220,7 +240,8 @@ impl ControlSpec {
             self.c_min_n_s_per_m.unwrap_or(0.0),
             self.c_max_n_s_per_m.unwrap_or(0.0),
         );
-        if c_min > c_max {
+        let bounds_used = allowed.contains(&"c_min_n_s_per_m");
+        if bounds_used && c_min > c_max {
             return Err(SpecError::new(
                 "control.c_min_n_s_per_m",
                 format!("{c_min} N s/m is above control.c_max_n_s_per_m = {c_max} N s/m"),
@@ -237,6 +258,11 @@ impl ControlSpec {
                 c_max_n_s_per_m: c_max,
                 force_max_n: self.force_max_n.unwrap_or(0.0),
                 lag_s: self.lag_s.unwrap_or(0.0),
+                update_rate_hz: match self.update_rate_hz {
+                    Some(0.0) => None,
+                    Some(r) => Some(r),
+                    None => Some(DEFAULT_UPDATE_RATE_HZ),
+                },
             },
             stations: self.stations.clone(),
             weights: LqrWeights {
@@ -244,6 +270,7 @@ impl ControlSpec {
                 travel: self.lqr_weight_travel.unwrap_or(d.travel),
                 force: self.lqr_weight_force.unwrap_or(d.force),
             },
+            ignored_keys,
         })
     }
 }
@@ -376,8 +403,11 @@ mod tests {
             spec("law = \"skyhook\"\nc_min_n_s_per_m = 0.0\nc_max_n_s_per_m = 1.0").unwrap_err();
         assert_eq!(e.key, "control.c_sky_n_s_per_m");
         assert!(e.reason.contains("missing"));
-        let e = spec("law = \"lqr\"\nforce_max_n = 1e4\nc_sky_n_s_per_m = 1.0").unwrap_err();
-        assert!(e.reason.contains("does not apply"), "{e}");
+        // another law's keys are range-checked, then named as not used
+        let c = spec("law = \"lqr\"\nforce_max_n = 1e4\nc_sky_n_s_per_m = 1.0").unwrap();
+        assert_eq!(c.ignored_keys, ["c_sky_n_s_per_m"]);
+        let e = spec("law = \"lqr\"\nforce_max_n = 1e4\nc_sky_n_s_per_m = -1.0").unwrap_err();
+        assert_eq!(e.key, "control.c_sky_n_s_per_m");
         assert!(toml::from_str::<ControlSpec>("law = \"skyhok\"").is_err());
         let c = spec("law = \"skyhook\"\nc_sky_n_s_per_m = 6e4\nc_min_n_s_per_m = 5e3\nc_max_n_s_per_m = 6e4\nstations = [\"L1\", \"R9\"]").unwrap();
         let e = c.station_indices(Layout::PAPER).unwrap_err();
@@ -396,6 +426,11 @@ pub struct ControlReport {
     pub c_max_n_s_per_m: f64,
     pub force_max_n: f64,
     pub lag_s: f64,
+    /// The controller's update rate, Hz (0: at every evaluation).
+    pub update_rate_hz: f64,
+    /// Keys of the `[control]` table the law does not use.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub ignored_keys: Vec<&'static str>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lqr: Option<LqrReport>,
 }
@@ -427,8 +462,8 @@ pub struct ModeSummary {
 }
 
 impl ControlReport {
-    /// The report of `vehicle`'s controller, if it has one.
-    pub fn of(vehicle: &crate::VehicleModel) -> Option<ControlReport> {
+    /// The report of `vehicle`'s controller, built from `control`, if it has one.
+    pub fn of(vehicle: &crate::VehicleModel, control: Option<&Control>) -> Option<ControlReport> {
         let c = vehicle.controller.as_ref()?;
         let v = &vehicle.prepared.vehicle;
         let a = c.actuators();
@@ -449,6 +484,8 @@ impl ControlReport {
             c_max_n_s_per_m: a.c_max_n_s_per_m,
             force_max_n: a.force_max_n,
             lag_s: a.lag_s,
+            update_rate_hz: a.update_rate_hz.unwrap_or(0.0),
+            ignored_keys: control.map(|c| c.ignored_keys.clone()).unwrap_or_default(),
             lqr: vehicle.design.as_ref().map(|d| LqrReport {
                 weights: vehicle.design_weights.unwrap_or_default(),
                 gain: d

@@ -256,7 +256,8 @@ pub fn run(a: Args) -> Result<()> {
         "inputs".into(),
         run_inputs::describe(&l, &name, a.overrides()),
     );
-    let control = trackride_scenario::control::ControlReport::of(&run.vehicle);
+    let control =
+        trackride_scenario::control::ControlReport::of(&run.vehicle, run.scenario.control.as_ref());
     if let Some(c) = &control {
         obj.insert("control".into(), serde_json::to_value(c)?);
     }
@@ -350,6 +351,13 @@ pub fn run(a: Args) -> Result<()> {
             c.stations.len(),
             if c.stations.len() == 1 { "" } else { "s" }
         );
+        if !c.ignored_keys.is_empty() {
+            println!(
+                "    not used by {}: control.{}",
+                c.law,
+                c.ignored_keys.join(", control.")
+            );
+        }
         println!(
             "    dampers dissipate {:.0} W mean, {:.0} W RMS, {:.0} W peak",
             s.damper_power_mean_w, s.damper_power_rms_w, s.damper_power_peak_w
