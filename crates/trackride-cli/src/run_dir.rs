@@ -386,21 +386,24 @@ mod tests {
         let tmp = tempfile::tempdir().unwrap();
         let out = tmp.path().join("run");
         let first = RunDir::create(&out).unwrap();
-        first.write("a.csv", b"1").unwrap();
+        first.write("timeseries.csv", b"1").unwrap();
         first.write("summary.json", b"{}").unwrap();
         assert!(!out.exists(), "nothing appears before the commit");
         first.commit().unwrap();
-        assert_eq!(listing(&out), [MARKER, "a.csv", "summary.json"]);
+        assert_eq!(listing(&out), [MARKER, "summary.json", "timeseries.csv"]);
+        // a file of the user's in the run directory
+        fs::write(out.join("notes.txt"), b"mine").unwrap();
 
         let second = RunDir::create(&out).unwrap();
         second.write("summary.json", b"{\"new\":1}").unwrap();
         assert_eq!(
-            fs::read(out.join("a.csv")).unwrap(),
+            fs::read(out.join("timeseries.csv")).unwrap(),
             b"1",
             "old outputs until the commit"
         );
         second.commit().unwrap();
-        assert_eq!(listing(&out), [MARKER, "summary.json"]);
+        assert_eq!(listing(&out), [MARKER, "notes.txt", "summary.json"]);
+        assert_eq!(fs::read(out.join("notes.txt")).unwrap(), b"mine");
         assert_eq!(fs::read(out.join("summary.json")).unwrap(), b"{\"new\":1}");
         assert_eq!(
             listing(tmp.path()),

@@ -239,3 +239,42 @@ fn a_bar_too_soft_to_carry_the_load_names_the_station_the_key_and_the_file() {
         assert!(e.contains(fragment), "lacks `{fragment}`: {e}");
     }
 }
+
+/// A scenario's vehicle path may be absolute as well as relative to the scenario file, in a
+/// run and in a sweep over that scenario.
+#[test]
+fn a_vehicle_path_may_be_absolute() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(examples().join("m113-case.toml")).unwrap();
+    let absolute = examples().join("m113-vehicle.toml").canonicalize().unwrap();
+    let moved = text.replacen(
+        "vehicle = \"m113-vehicle.toml\"",
+        &format!("vehicle = {:?}", absolute.to_str().unwrap()),
+        1,
+    );
+    assert_ne!(moved, text);
+    let scenario = dir.path().join("elsewhere.toml");
+    std::fs::write(&scenario, moved).unwrap();
+    let o = trackride(
+        &[
+            "simulate",
+            scenario.to_str().unwrap(),
+            "--duration",
+            "6",
+            "--out",
+            "run",
+        ],
+        dir.path(),
+    );
+    ok(&o);
+    let study = dir.path().join("study.toml");
+    std::fs::write(
+        &study,
+        "name = \"abs\"\nscenario = \"elsewhere.toml\"\nseeds = [1]\n[[parameter]]\npath = \"speed_kmh\"\nvalues = [20.0, 30.0]\n[[parameter]]\npath = \"duration_s\"\nvalues = [6.0]\n",
+    )
+    .unwrap();
+    ok(&trackride(
+        &["sweep", study.to_str().unwrap(), "--out", "sweep"],
+        dir.path(),
+    ));
+}
