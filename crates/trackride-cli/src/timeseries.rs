@@ -222,6 +222,8 @@ mod tests {
             csv.observe(&Sample {
                 t_s: x / 500.0,
                 distance_m: distance(x),
+                speed_m_s: 10.0,
+                longitudinal_acc_m_s2: 0.0,
                 state: &state,
                 accelerations: &acc,
                 driver_acc_m_s2: 1.0 / (x + 3.0),

@@ -18,7 +18,9 @@ pub mod eom;
 pub mod error;
 pub mod integrate;
 pub mod simulate;
+pub mod speed;
 pub mod statics;
+pub mod stepping;
 pub mod summary;
 pub mod suspension;
 pub mod units;
@@ -28,6 +30,8 @@ pub use eom::{Excitation, StationRecords, StationState};
 pub use error::{SimulationError, SpecError, StaticError};
 pub use integrate::IntegratorChoice;
 pub use simulate::{Formulation, Ignore, Observer, RunParameters, RunStats, Sample, WheelPath};
+pub use speed::{SpeedProfile, Stretch};
+pub use stepping::{Simulator, StepError, StepInputs, StepOutputs};
 pub use summary::{Recorder, Summary, SummaryBuilder};
 
 use eom::Model;
@@ -59,7 +63,12 @@ impl Prepared {
 
     /// Terrain length a run needs, m (the leading wheel's travel plus a margin).
     pub fn terrain_length_m(&self, speed_m_s: f64, duration_s: f64) -> f64 {
-        speed_m_s * duration_s + 10.0
+        self.terrain_length_for_course_m(speed_m_s * duration_s)
+    }
+
+    /// Terrain length a run needs whose leading wheel travels `course_m`, m.
+    pub fn terrain_length_for_course_m(&self, course_m: f64) -> f64 {
+        course_m + 10.0
     }
 
     /// First time at which every wheel is past the fade-in ramp: statistics start here.

@@ -1,8 +1,9 @@
 //! The simulation loop: a formulation of the equations of motion driven over a terrain
-//! profile at constant speed, each output sample handed to an `Observer`. RK4 steps land on
-//! the output times; the adaptive pairs (Tsit5, Dopri5) step freely and their outputs are read
-//! from their continuous extension. The loop runs on fixed-size arrays, one build per station
-//! count (`eom::sizes`).
+//! profile at a constant speed or along a speed profile (MODEL.md §11), each output sample
+//! handed to an `Observer`. RK4 steps land on the output times; the adaptive pairs (Tsit5,
+//! Dopri5) step freely and their outputs are read from their continuous extension; both stop
+//! where the forward acceleration changes (a stretch of the speed profile ends). The loop runs
+//! on fixed-size arrays, one build per station count (`eom::sizes`).
 
 use crate::control::{Actuation, Controller};
 use crate::eom::sizes::for_station_count;
@@ -12,6 +13,7 @@ use crate::integrate::{
     Adaptive, AdaptiveMethod, Dopri5, IntegrationError, Integrator, IntegratorChoice,
     IntegratorStats, OdeSystem, Pair, Rk4, Tsit5,
 };
+use crate::speed::{SpeedProfile, Stretch};
 use crate::statics::StaticSolution;
 use crate::vehicle::{Layout, Vehicle};
 use trackride_terrain::{Profile, Track};
@@ -19,6 +21,7 @@ use trackride_terrain::{Profile, Track};
 /// Numerical settings of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunParameters {
+    /// The constant forward speed, m/s (`run_along` takes a speed profile instead).
     pub speed_m_s: f64,
     pub duration_s: f64,
     pub output_rate_hz: f64,
@@ -66,6 +69,10 @@ pub struct Sample<'a> {
     pub t_s: f64,
     /// Distance travelled by the leading wheel, m.
     pub distance_m: f64,
+    /// Forward speed, m/s.
+    pub speed_m_s: f64,
+    /// Forward acceleration a_x, m/s² (MODEL.md §11).
+    pub longitudinal_acc_m_s2: f64,
     /// [q, q̇] about the static equilibrium (2 (3 + 2n) values).
     pub state: &'a [f64],
     /// q̈ (3 + 2n values).
@@ -197,80 +204,128 @@ impl Formulation for Naive<'_> {
     }
 }
 
+/// What the ODE system writes at each evaluation and the samples read: the terrain under each
+/// wheel, q̈, the station records and the controller's commands.
+pub(crate) struct Workspace<const N: usize, const D: usize> {
+    pub(crate) actuation: Actuation,
+    /// Terrain height under each wheel, m: from the profile at each evaluation, or set by the
+    /// caller and held (`Ground::Held`).
+    pub(crate) heights: [f64; N],
+    pub(crate) qdd: [f64; D],
+    pub(crate) stations: StationRecords,
+}
+
+impl<const N: usize, const D: usize> Workspace<N, D> {
+    pub(crate) fn new() -> Self {
+        Workspace {
+            actuation: Actuation::passive(N),
+            heights: [0.0; N],
+            qdd: [0.0; D],
+            stations: StationRecords::new(N),
+        }
+    }
+}
+
+impl<const N: usize, const D: usize> Workspace<N, D> {
+    /// The sample at `t` of the vehicle state `vehicle` ([q, q̇]) whose evaluation this holds.
+    pub(crate) fn sample<'s>(
+        &'s self,
+        model: &dyn Formulation,
+        motion: &Stretch,
+        t: f64,
+        vehicle: &'s [f64],
+    ) -> Sample<'s> {
+        Sample {
+            t_s: t,
+            distance_m: motion.distance_at(t),
+            speed_m_s: motion.speed_at(t),
+            longitudinal_acc_m_s2: motion.acc_m_s2,
+            state: vehicle,
+            accelerations: &self.qdd,
+            driver_acc_m_s2: model.driver_acceleration(vehicle, &self.qdd),
+            driver_disp_m: model.driver_displacement(vehicle),
+            stations: &self.stations,
+            road_m: &self.heights,
+        }
+    }
+}
+
+/// Where the ground under the wheels comes from.
+#[derive(Clone, Copy)]
+pub(crate) enum Ground<'a, const N: usize> {
+    /// A terrain profile: station k on its track at s(t) - Δ_k.
+    Profile {
+        profile: &'a Profile,
+        track: [Track; N],
+        delay_m: [f64; N],
+    },
+    /// The heights in the workspace, held (flat ground at the static contact level when 0).
+    Held,
+}
+
+impl<'a, const N: usize> Ground<'a, N> {
+    pub(crate) fn profile(profile: &'a Profile, path: &WheelPath) -> Self {
+        Ground::Profile {
+            profile,
+            track: std::array::from_fn(|k| path.track[k]),
+            delay_m: std::array::from_fn(|k| path.delay_m[k]),
+        }
+    }
+}
+
 /// A formulation on its road, with its controller if it has one: the ODE system the
 /// integrators see, with `N` stations, `D` degrees of freedom, `S` vehicle states and `T`
 /// states in all (the controller's after the vehicle's).
-struct Driven<'a, const N: usize, const D: usize, const S: usize, const T: usize> {
-    model: &'a dyn Formulation,
-    controller: Option<&'a dyn Controller>,
-    actuation: Actuation,
-    /// None: flat ground at the static contact level.
-    road: Option<&'a Profile>,
-    track: [Track; N],
-    delay_m: [f64; N],
-    speed_m_s: f64,
-    heights: [f64; N],
-    qdd: [f64; D],
-    stations: StationRecords,
+pub(crate) struct Driven<'a, const N: usize, const D: usize, const S: usize, const T: usize> {
+    pub(crate) model: &'a dyn Formulation,
+    pub(crate) controller: Option<&'a dyn Controller>,
+    pub(crate) ground: Ground<'a, N>,
+    /// The forward motion in force (one stretch of the speed profile).
+    pub(crate) motion: Stretch,
+    pub(crate) work: &'a mut Workspace<N, D>,
 }
 
 impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<'a, N, D, S, T> {
-    fn new(
+    pub(crate) fn new(
         model: &'a dyn Formulation,
         controller: Option<&'a dyn Controller>,
-        road: Option<(&'a Profile, &WheelPath)>,
-        speed_m_s: f64,
+        ground: Ground<'a, N>,
+        motion: Stretch,
+        work: &'a mut Workspace<N, D>,
     ) -> Self {
         assert_eq!(
             T - S,
             controller.map_or(0, |c| c.states()),
             "the states of the controller"
         );
-        let (track, delay_m) = match road {
-            Some((_, path)) => (
-                std::array::from_fn(|k| path.track[k]),
-                std::array::from_fn(|k| path.delay_m[k]),
-            ),
-            None => ([Track::Left; N], [0.0; N]),
-        };
         Driven {
             model,
             controller,
-            actuation: Actuation::passive(N),
-            road: road.map(|(p, _)| p),
-            track,
-            delay_m,
-            speed_m_s,
-            heights: [0.0; N],
-            qdd: [0.0; D],
-            stations: StationRecords::new(N),
+            ground,
+            motion,
+            work,
         }
     }
 
     #[inline(always)]
     fn road_at(&mut self, t: f64) {
-        if let Some(profile) = self.road {
-            let s = self.speed_m_s * t;
-            let at_m: [f64; N] = std::array::from_fn(|k| s - self.delay_m[k]);
-            profile.heights(&self.track, &at_m, &mut self.heights);
+        if let Ground::Profile {
+            profile,
+            track,
+            delay_m,
+        } = &self.ground
+        {
+            let s = self.motion.distance_at(t);
+            let at_m: [f64; N] = std::array::from_fn(|k| s - delay_m[k]);
+            profile.heights(track, &at_m, &mut self.work.heights);
         }
     }
 
-    fn sample<'s>(&'s self, t: f64, y: &'s [f64; T]) -> Sample<'s> {
-        let vehicle = &y[..S];
-        Sample {
-            t_s: t,
-            distance_m: self.speed_m_s * t,
-            state: vehicle,
-            accelerations: &self.qdd,
-            driver_acc_m_s2: self.model.driver_acceleration(vehicle, &self.qdd),
-            driver_disp_m: self.model.driver_displacement(vehicle),
-            stations: &self.stations,
-            road_m: &self.heights,
-        }
+    pub(crate) fn sample<'s>(&'s self, t: f64, y: &'s [f64; T]) -> Sample<'s> {
+        self.work.sample(self.model, &self.motion, t, &y[..S])
     }
 
-    fn error(&self, e: IntegrationError<Exhausted>) -> SimulationError {
+    pub(crate) fn error(&self, e: IntegrationError<Exhausted>) -> SimulationError {
         let layout = self.model.layout();
         match e {
             IntegrationError::System(Exhausted { t, what }) => SimulationError::GasExhausted {
@@ -290,7 +345,7 @@ impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<
 }
 
 /// The gas of a station was exhausted at time `t`.
-struct Exhausted {
+pub(crate) struct Exhausted {
     t: f64,
     what: GasExhausted,
 }
@@ -303,22 +358,24 @@ impl<const N: usize, const D: usize, const S: usize, const T: usize> OdeSystem<T
     fn rhs(&mut self, t: f64, y: &[f64; T], dy: &mut [f64; T]) -> Result<(), Exhausted> {
         self.road_at(t);
         let (vehicle, own) = y.split_at(S);
-        let mut input = Excitation::road(&self.heights);
+        let w = &mut *self.work;
+        let mut input = Excitation::road(&w.heights);
+        input.longitudinal_acc_m_s2 = self.motion.acc_m_s2;
         if let Some(c) = self.controller {
-            c.actuate(t, vehicle, own, &mut self.actuation, &mut dy[S..]);
-            input.actuation = Some(&self.actuation);
+            c.actuate(t, vehicle, own, &mut w.actuation, &mut dy[S..]);
+            input.actuation = Some(&w.actuation);
         }
         self.model
-            .accelerations(vehicle, &input, &mut self.qdd, &mut self.stations)
+            .accelerations(vehicle, &input, &mut w.qdd, &mut w.stations)
             .map_err(|what| Exhausted { t, what })?;
         dy[..D].copy_from_slice(&y[D..S]);
-        dy[D..S].copy_from_slice(&self.qdd);
+        dy[D..S].copy_from_slice(&w.qdd);
         Ok(())
     }
     /// Three bits per station (lifted off, on the rebound stop, on the bump stop) and the
     /// controller's switches above them.
     fn regime(&self) -> u128 {
-        self.stations.regime() | (self.actuation.switches as u128) << 72
+        self.work.stations.regime() | (self.work.actuation.switches as u128) << 72
     }
 }
 
@@ -386,7 +443,23 @@ pub fn run_controlled(
     p: &RunParameters,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
-    let needed_m = p.speed_m_s * p.duration_s;
+    let speed = SpeedProfile::constant(p.speed_m_s);
+    run_along(model, controller, path, profile, &speed, p, observer)
+}
+
+/// `run_controlled` along a speed profile (MODEL.md §11) instead of `p.speed_m_s`: station k
+/// sees the ground at s(t) - Δ_k and the hull the pitch load of a_x. Constant speed is the
+/// same run, bit for bit.
+pub fn run_along(
+    model: &dyn Formulation,
+    controller: Option<&dyn Controller>,
+    path: &WheelPath,
+    profile: &Profile,
+    speed: &SpeedProfile,
+    p: &RunParameters,
+    observer: &mut dyn Observer,
+) -> Result<RunStats, SimulationError> {
+    let needed_m = speed.distance_at(p.duration_s);
     if profile.length_m() < needed_m {
         return Err(SimulationError::TerrainTooShort {
             available_m: profile.length_m(),
@@ -399,18 +472,22 @@ pub fn run_controlled(
         states == 0 || states == n,
         "a controller has no states or one a station"
     );
+    let stretches = speed.stretches();
     for_station_count!(n, |N, L, D, S, C| {
-        let road = Some((profile, path));
+        let mut work = Workspace::<N, D>::new();
+        let ground = Ground::profile(profile, path);
         if states == 0 {
-            let mut sys = Driven::<N, D, S, S>::new(model, controller, road, p.speed_m_s);
-            drive(&mut sys, [0.0; S], p, observer)
+            let mut sys =
+                Driven::<N, D, S, S>::new(model, controller, ground, stretches[0], &mut work);
+            drive(&mut sys, [0.0; S], &stretches[1..], p, observer)
         } else {
-            let mut sys = Driven::<N, D, S, C>::new(model, controller, road, p.speed_m_s);
+            let mut sys =
+                Driven::<N, D, S, C>::new(model, controller, ground, stretches[0], &mut work);
             let mut y = [0.0; C];
             controller
                 .expect("states come from a controller")
                 .initial_states(&mut y[S..]);
-            drive(&mut sys, y, p, observer)
+            drive(&mut sys, y, &stretches[1..], p, observer)
         }
     })
 }
@@ -437,7 +514,9 @@ pub fn free_motion(
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
     for_station_count!(model.layout().count(), |N, L, D, S, C| {
-        let mut sys = Driven::<N, D, S, S>::new(model, None, None, 0.0);
+        let mut work = Workspace::<N, D>::new();
+        let mut sys =
+            Driven::<N, D, S, S>::new(model, None, Ground::Held, Stretch::constant(0.0), &mut work);
         let y: [f64; S] = y0.try_into().expect("the state holds 2 (3 + 2n) values");
         let p = RunParameters {
             speed_m_s: 0.0,
@@ -445,13 +524,16 @@ pub fn free_motion(
             output_rate_hz: rate_hz,
             integrator,
         };
-        drive(&mut sys, y, &p, observer)
+        drive(&mut sys, y, &[], &p, observer)
     })
 }
 
+/// The run from `y` with the system's motion in force at t = 0 and the later `stretches` of
+/// the speed profile taking over at their start times.
 fn drive<const N: usize, const D: usize, const S: usize, const T: usize>(
     sys: &mut Driven<'_, N, D, S, T>,
     mut y: [f64; T],
+    stretches: &[Stretch],
     p: &RunParameters,
     observer: &mut dyn Observer,
 ) -> Result<RunStats, SimulationError> {
@@ -467,6 +549,7 @@ fn drive<const N: usize, const D: usize, const S: usize, const T: usize>(
             sys,
             &mut y,
             &mut dy,
+            stretches,
             n_out,
             rate_hz,
             observer,
@@ -475,12 +558,26 @@ fn drive<const N: usize, const D: usize, const S: usize, const T: usize>(
             method,
             parameters: p,
         } => match method {
-            AdaptiveMethod::Dopri5 => {
-                march_dense_best(Dopri5::new(p), sys, y, dy, n_out, rate_hz, observer)?
-            }
-            AdaptiveMethod::Tsit5 => {
-                march_dense_best(Tsit5::new(p), sys, y, dy, n_out, rate_hz, observer)?
-            }
+            AdaptiveMethod::Dopri5 => march_dense_best(
+                Dopri5::new(p),
+                sys,
+                y,
+                dy,
+                stretches,
+                n_out,
+                rate_hz,
+                observer,
+            )?,
+            AdaptiveMethod::Tsit5 => march_dense_best(
+                Tsit5::new(p),
+                sys,
+                y,
+                dy,
+                stretches,
+                n_out,
+                rate_hz,
+                observer,
+            )?,
         },
     };
     Ok(RunStats {
@@ -489,30 +586,66 @@ fn drive<const N: usize, const D: usize, const S: usize, const T: usize>(
     })
 }
 
+/// Steps onto each output time; where a stretch of the speed profile starts inside an output
+/// interval, onto its start first.
+#[allow(clippy::too_many_arguments)]
 fn march<I: Integrator<T>, const N: usize, const D: usize, const S: usize, const T: usize>(
     mut int: I,
     sys: &mut Driven<N, D, S, T>,
     y: &mut [f64; T],
     dy: &mut [f64; T],
+    mut stretches: &[Stretch],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
     for i in 0..n_out {
-        let (t0, t1) = (output_time_s(i, rate_hz), output_time_s(i + 1, rate_hz));
-        int.advance(sys, t0, t1, y, dy).map_err(|e| sys.error(e))?;
+        let (mut t0, t1) = (output_time_s(i, rate_hz), output_time_s(i + 1, rate_hz));
+        while let Some((next, rest)) = stretches.split_first()
+            && next.start_s <= t1
+        {
+            if next.start_s > t0 {
+                int.advance(sys, t0, next.start_s, y, dy)
+                    .map_err(|e| sys.error(e))?;
+                t0 = next.start_s;
+            }
+            sys.enter(next, t0, y, dy)?;
+            stretches = rest;
+        }
+        if t1 > t0 {
+            int.advance(sys, t0, t1, y, dy).map_err(|e| sys.error(e))?;
+        }
         observer.observe(&sys.sample(t1, y));
     }
     Ok(int.stats())
 }
 
+impl<const N: usize, const D: usize, const S: usize, const T: usize> Driven<'_, N, D, S, T> {
+    /// At `t`, the start of stretch `next` of the speed profile: its motion from here on, and
+    /// f(t, y) under it in `dy` (the acceleration changes, so the last stage's value is stale).
+    #[inline(never)]
+    pub(crate) fn enter(
+        &mut self,
+        next: &Stretch,
+        t: f64,
+        y: &[f64; T],
+        dy: &mut [f64; T],
+    ) -> Result<(), SimulationError> {
+        self.motion = *next;
+        self.rhs(t, y, dy)
+            .map_err(|e| self.error(IntegrationError::System(e)))
+    }
+}
+
 /// `march_dense` in the AVX2 build where the CPU has it: the integrator's sums over the
 /// states run 4 wide instead of 2. No FMA, so the results are bit-identical either way.
+#[allow(clippy::too_many_arguments)]
 fn march_dense_best<P: Pair, const N: usize, const D: usize, const S: usize, const T: usize>(
     int: Adaptive<P, T>,
     sys: &mut Driven<N, D, S, T>,
     y: [f64; T],
     dy: [f64; T],
+    stretches: &[Stretch],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
@@ -520,13 +653,14 @@ fn march_dense_best<P: Pair, const N: usize, const D: usize, const S: usize, con
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU reports AVX2.
-        return unsafe { march_dense_avx2(int, sys, y, dy, n_out, rate_hz, observer) };
+        return unsafe { march_dense_avx2(int, sys, y, dy, stretches, n_out, rate_hz, observer) };
     }
-    march_dense(int, sys, y, dy, n_out, rate_hz, observer)
+    march_dense(int, sys, y, dy, stretches, n_out, rate_hz, observer)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
+#[allow(clippy::too_many_arguments)]
 unsafe fn march_dense_avx2<
     P: Pair,
     const N: usize,
@@ -538,23 +672,26 @@ unsafe fn march_dense_avx2<
     sys: &mut Driven<N, D, S, T>,
     y: [f64; T],
     dy: [f64; T],
+    stretches: &[Stretch],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
 ) -> Result<IntegratorStats, SimulationError> {
-    march_dense(int, sys, y, dy, n_out, rate_hz, observer)
+    march_dense(int, sys, y, dy, stretches, n_out, rate_hz, observer)
 }
 
-/// Free adaptive steps, not bounded by the output grid; each output sample is the step's
-/// continuous extension at the output time, with the model evaluated there (one evaluation per
-/// sample that does not fall on a step end), so every output is the model's exact response to
-/// the interpolated state.
+/// Free adaptive steps, not bounded by the output grid but ending where a stretch of the speed
+/// profile starts; each output sample is the step's continuous extension at the output time,
+/// with the model evaluated there (one evaluation per sample that does not fall on a step end),
+/// so every output is the model's exact response to the interpolated state.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T: usize>(
     mut int: Adaptive<P, T>,
     sys: &mut Driven<N, D, S, T>,
     mut y: [f64; T],
     mut dy: [f64; T],
+    mut stretches: &[Stretch],
     n_out: u64,
     rate_hz: f64,
     observer: &mut dyn Observer,
@@ -565,31 +702,41 @@ fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T:
     let mut t = 0.0;
     let mut next = 1;
     while next <= n_out {
+        let stop = stretches.first().map_or(t_stop, |s| s.start_s.min(t_stop));
         let t_new = int
-            .step(sys, t, t_stop, &mut y, &mut dy)
+            .step(sys, t, stop, &mut y, &mut dy)
             .map_err(|e| sys.error(e))?;
         // the system still holds its outputs at (t_new, y) from the step's last stage
         let mut holds_step_end = true;
         while next <= n_out {
             let t_out = output_time_s(next, rate_hz);
-            if t_out > t_new {
+            if t_out >= t_new {
                 break;
             }
-            if t_out == t_new {
-                if !holds_step_end {
-                    sys.rhs(t_out, &y, &mut dy_out)
-                        .map_err(|e| sys.error(IntegrationError::System(e)))?;
-                    sample_evaluations += 1;
-                }
-                observer.observe(&sys.sample(t_out, &y));
-            } else {
-                holds_step_end = false;
-                int.interpolate(t_out, &mut y_out);
-                sys.rhs(t_out, &y_out, &mut dy_out)
+            holds_step_end = false;
+            int.interpolate(t_out, &mut y_out);
+            sys.rhs(t_out, &y_out, &mut dy_out)
+                .map_err(|e| sys.error(IntegrationError::System(e)))?;
+            sample_evaluations += 1;
+            observer.observe(&sys.sample(t_out, &y_out));
+            next += 1;
+        }
+        if let Some((first, rest)) = stretches.split_first()
+            && first.start_s == t_new
+        {
+            // the next stretch from here: its acceleration in the next step's first stage
+            sys.enter(first, t_new, &y, &mut dy)?;
+            sample_evaluations += 1;
+            holds_step_end = true;
+            stretches = rest;
+        }
+        if next <= n_out && output_time_s(next, rate_hz) == t_new {
+            if !holds_step_end {
+                sys.rhs(t_new, &y, &mut dy_out)
                     .map_err(|e| sys.error(IntegrationError::System(e)))?;
                 sample_evaluations += 1;
-                observer.observe(&sys.sample(t_out, &y_out));
             }
+            observer.observe(&sys.sample(t_new, &y));
             next += 1;
         }
         t = t_new;
@@ -634,8 +781,15 @@ mod tests {
         const D: usize = 17;
         const S: usize = 34;
         let run = |portable: bool| {
-            let mut sys =
-                Driven::<N, D, S, S>::new(&p.model, None, Some((&profile, &p.path)), 10.0);
+            let mut work = Workspace::<N, D>::new();
+            let ground = Ground::profile(&profile, &p.path);
+            let mut sys = Driven::<N, D, S, S>::new(
+                &p.model,
+                None,
+                ground,
+                Stretch::constant(10.0),
+                &mut work,
+            );
             let (y, mut dy) = ([0.0; S], [0.0; S]);
             sys.rhs(0.0, &y, &mut dy).map_err(|_| ()).unwrap();
             let int = Adaptive::<P, S>::new(AdaptiveParameters {
@@ -646,9 +800,9 @@ mod tests {
             let mut bits = Bits::default();
             let (n_out, rate) = (5000, 500.0);
             let stats = if portable {
-                march_dense(int, &mut sys, y, dy, n_out, rate, &mut bits)
+                march_dense(int, &mut sys, y, dy, &[], n_out, rate, &mut bits)
             } else {
-                march_dense_best(int, &mut sys, y, dy, n_out, rate, &mut bits)
+                march_dense_best(int, &mut sys, y, dy, &[], n_out, rate, &mut bits)
             };
             (stats.map_err(|e| e.to_string()).unwrap(), bits.0)
         };

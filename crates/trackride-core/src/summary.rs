@@ -385,6 +385,8 @@ mod tests {
             b.observe(&Sample {
                 t_s: t,
                 distance_m: t,
+                speed_m_s: 1.0,
+                longitudinal_acc_m_s2: 0.0,
                 state: &state,
                 accelerations: &acc,
                 driver_acc_m_s2: a_d,

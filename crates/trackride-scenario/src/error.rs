@@ -22,6 +22,19 @@ pub enum RunError {
         ramp_m: f64,
         statistics_from_s: f64,
     },
+    #[error(
+        "the vehicle stops for good after {distance_m:.1} m, before every wheel is past the {ramp_m} m fade-in ramp ({needed_m:.1} m): the run has no statistics window"
+    )]
+    NeverPastRamp {
+        distance_m: f64,
+        ramp_m: f64,
+        needed_m: f64,
+    },
+    /// The scenario's speed is not ready to run (a profile file not read).
+    #[error("{0}")]
+    Speed(trackride_core::SpecError),
+    #[error("co-simulation: {0}")]
+    Step(#[from] trackride_core::StepError),
     #[error("simulation failed {0}")]
     Simulation(#[from] SimulationError),
     /// A number of the run came out NaN or infinite (named, with its time and station).

@@ -83,6 +83,8 @@ impl Observer for FiniteWatch {
         let scalars = [
             ("time", t),
             ("distance", s.distance_m),
+            ("speed", s.speed_m_s),
+            ("longitudinal acceleration", s.longitudinal_acc_m_s2),
             ("driver acceleration", s.driver_acc_m_s2),
             ("driver displacement", s.driver_disp_m),
         ];
@@ -463,6 +465,8 @@ mod tests {
             w.observe(&Sample {
                 t_s: i as f64 / 100.0,
                 distance_m: i as f64 * 0.1,
+                speed_m_s: 10.0,
+                longitudinal_acc_m_s2: 0.0,
                 state: &state,
                 accelerations: &acc,
                 driver_acc_m_s2: 0.3,

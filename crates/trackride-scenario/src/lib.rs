@@ -11,6 +11,7 @@ pub mod model;
 pub mod run;
 pub mod series;
 pub mod spec;
+pub mod speed;
 
 pub use error::RunError;
 pub use model::{Equations, VehicleModel};
@@ -19,3 +20,4 @@ pub use series::SeriesLayout;
 pub use spec::{
     IntegratorSpec, MethodSpec, ModelKind, OutputSpec, Scenario, ScenarioSpec, relative_tolerance,
 };
+pub use speed::{Speed, SpeedSpec};

@@ -6,7 +6,9 @@ use crate::ModelKind;
 use crate::control::{Control, ControlError};
 use trackride_control::{LqrDesign, StationController};
 use trackride_core::control::Controller;
-use trackride_core::{Formulation, Observer, Prepared, RunParameters, RunStats, SimulationError};
+use trackride_core::{
+    Formulation, Observer, Prepared, RunParameters, RunStats, SimulationError, SpeedProfile,
+};
 use trackride_multibody::{MultibodyError, MultibodyModel, MultibodyOptions};
 use trackride_terrain::Profile;
 
@@ -92,11 +94,28 @@ impl VehicleModel {
         params: &RunParameters,
         observer: &mut dyn Observer,
     ) -> Result<RunStats, SimulationError> {
-        trackride_core::simulate::run_controlled(
+        self.run_along(
+            profile,
+            &SpeedProfile::constant(params.speed_m_s),
+            params,
+            observer,
+        )
+    }
+
+    /// `run` along a speed profile (MODEL.md §11) in place of `params.speed_m_s`.
+    pub fn run_along(
+        &self,
+        profile: &Profile,
+        speed: &SpeedProfile,
+        params: &RunParameters,
+        observer: &mut dyn Observer,
+    ) -> Result<RunStats, SimulationError> {
+        trackride_core::simulate::run_along(
             self.formulation(),
             self.controller.as_ref().map(|c| c as &dyn Controller),
             &self.prepared.path,
             profile,
+            speed,
             params,
             observer,
         )

@@ -6,9 +6,12 @@ use crate::finite::{self, FiniteWatch};
 use crate::model::VehicleModel;
 use crate::{RunError, Scenario};
 use trackride_comfort::report::{ComfortReport, vertical_comfort};
+use trackride_core::control::Controller;
+use trackride_core::stepping::SimulatorParts;
 use trackride_core::vehicle::Vehicle;
 use trackride_core::{
-    Formulation, Observer, Prepared, RunParameters, RunStats, Summary, SummaryBuilder,
+    Formulation, Observer, Prepared, RunParameters, RunStats, Simulator, SpeedProfile, Summary,
+    SummaryBuilder,
 };
 use trackride_terrain::{Profile, TerrainProfiles};
 
@@ -21,8 +24,26 @@ pub struct ScenarioRun {
     /// The road before and after enveloping.
     pub profiles: TerrainProfiles,
     pub params: RunParameters,
+    /// The forward speed over time (MODEL.md §11): constant, or the scenario's profile.
+    pub speed: SpeedProfile,
     /// Statistics start once every wheel is past the fade-in ramp, s.
     pub statistics_from_s: f64,
+}
+
+/// When every wheel of `prepared` is past the fade-in ramp on the scenario's speed profile, s.
+fn statistics_start(
+    scenario: &Scenario,
+    prepared: &Prepared,
+    speed: &SpeedProfile,
+) -> Result<f64, RunError> {
+    let needed_m = scenario.terrain.ramp_m + prepared.path.wheelbase_m();
+    speed
+        .time_at_distance(needed_m)
+        .ok_or(RunError::NeverPastRamp {
+            distance_m: speed.distance_at(f64::MAX),
+            ramp_m: scenario.terrain.ramp_m,
+            needed_m,
+        })
 }
 
 /// A finished integration, before the ride-comfort analysis of its driver record.
@@ -89,8 +110,8 @@ impl ScenarioRun {
         prepared: Prepared,
         measured: Option<&Profile>,
     ) -> Result<ScenarioRun, RunError> {
-        let statistics_from_s =
-            prepared.statistics_start_s(scenario.terrain.ramp_m, scenario.speed_m_s);
+        let speed = scenario.speed_profile().map_err(RunError::Speed)?;
+        let statistics_from_s = statistics_start(&scenario, &prepared, &speed)?;
         if statistics_from_s >= scenario.duration_s {
             return Err(RunError::TooShort {
                 duration_s: scenario.duration_s,
@@ -101,7 +122,7 @@ impl ScenarioRun {
         let vehicle =
             VehicleModel::new(prepared, scenario.model)?.with_control(scenario.control.as_ref())?;
         let prepared = &vehicle.prepared;
-        let length = prepared.terrain_length_m(scenario.speed_m_s, scenario.duration_s);
+        let length = prepared.terrain_length_for_course_m(speed.distance_at(scenario.duration_s));
         let profiles = scenario.terrain.build(length, measured)?;
         let params = RunParameters {
             speed_m_s: scenario.speed_m_s,
@@ -114,8 +135,33 @@ impl ScenarioRun {
             vehicle,
             profiles,
             params,
+            speed,
             statistics_from_s,
         })
+    }
+
+    /// A co-simulation of this run (MODEL.md §11): the vehicle at rest at t = 0 at the
+    /// scenario's initial speed, on the run's terrain, with its equations, controller and
+    /// integrator, stepped from outside. Stepped with the scenario's own speeds it gives the
+    /// run's time histories (docs/COSIM.md gives the agreement measured).
+    pub fn simulator(&self) -> Result<Simulator, RunError> {
+        let model: Box<dyn Formulation + Send> = match &self.vehicle.equations {
+            crate::Equations::Paper => Box::new(self.prepared().model.clone()),
+            crate::Equations::Multibody(m) => Box::new((**m).clone()),
+        };
+        let controller = self
+            .vehicle
+            .controller
+            .clone()
+            .map(|c| Box::new(c) as Box<dyn Controller + Send>);
+        Ok(Simulator::new(SimulatorParts {
+            model,
+            controller,
+            path: self.prepared().path.clone(),
+            terrain: Some(self.profiles.enveloped.clone()),
+            integrator: self.params.integrator,
+            initial_speed_m_s: self.speed.initial_speed_m_s(),
+        })?)
     }
 
     /// The formulation this run integrates.
@@ -147,7 +193,11 @@ impl ScenarioRun {
     /// Length of the driver's record the comfort analysis of `scenario` on `prepared` will
     /// get (to plan the analysis ahead, before the terrain is built).
     pub fn comfort_samples(scenario: &Scenario, prepared: &Prepared) -> usize {
-        let from = prepared.statistics_start_s(scenario.terrain.ramp_m, scenario.speed_m_s);
+        let from = scenario
+            .speed_profile()
+            .ok()
+            .and_then(|speed| statistics_start(scenario, prepared, &speed).ok())
+            .unwrap_or(scenario.duration_s);
         SummaryBuilder::new(from, prepared.vehicle.gravity_m_s2, prepared.vehicle.layout)
             .kept_samples(scenario.duration_s, scenario.output_rate_hz)
     }
@@ -183,8 +233,9 @@ impl ScenarioRun {
     ) -> Result<Integrated, RunError> {
         // no NaN or infinity reaches an output: a run that produces one fails, naming it
         let mut watch = FiniteWatch::default();
-        let stats = self.vehicle.run(
+        let stats = self.vehicle.run_along(
             &self.profiles.enveloped,
+            &self.speed,
             &self.params,
             &mut (&mut *builder, (&mut watch, observer)),
         )?;

@@ -2,10 +2,12 @@
 //! integrator and output rate. `ScenarioSpec` is the TOML file; `Scenario` the validated run,
 //! every setting within its plausible range ([`ranges`], docs/RANGES.md).
 
+pub use crate::speed::Speed;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use trackride_core::IntegratorChoice;
 use trackride_core::SpecError;
+use trackride_core::SpeedProfile;
 use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
 use trackride_core::units::M_S_PER_KMH;
 use trackride_terrain::{Range, Terrain, TerrainSpec};
@@ -52,9 +54,12 @@ pub struct ScenarioSpec {
     /// Which equations: the paper's (default) or the independent multibody reference.
     #[serde(default)]
     pub model: ModelKind,
-    /// Constant forward speed, km/h.
-    #[serde(default = "default_speed")]
-    pub speed_kmh: f64,
+    /// Constant forward speed, km/h (35 when neither this nor `[speed]` is given).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_kmh: Option<f64>,
+    /// A speed profile instead of `speed_kmh` (MODEL.md §11).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<crate::speed::SpeedSpec>,
     /// Simulated time, s, including the fade-in ramp.
     #[serde(default = "default_duration")]
     pub duration_s: f64,
@@ -192,7 +197,10 @@ pub struct Scenario {
     pub name: String,
     pub vehicle: PathBuf,
     pub model: ModelKind,
+    /// The speed at t = 0, m/s: the run's constant speed unless `speed` is a profile.
     pub speed_m_s: f64,
+    /// The speed setting: constant, or a profile (MODEL.md §11).
+    pub speed: Speed,
     pub duration_s: f64,
     pub terrain: Terrain,
     pub integrator: IntegratorChoice,
@@ -204,6 +212,60 @@ pub struct Scenario {
 }
 
 impl Scenario {
+    /// The speed profile of the run (a constant speed is one); an error when the profile is
+    /// in a file that has not been read yet.
+    pub fn speed_profile(&self) -> Result<SpeedProfile, SpecError> {
+        match &self.speed {
+            Speed::Constant(v) => Ok(SpeedProfile::constant(*v)),
+            Speed::Profile(p)
+            | Speed::File {
+                profile: Some(p), ..
+            } => Ok(p.clone()),
+            Speed::File {
+                path,
+                profile: None,
+            } => Err(SpecError::new(
+                "speed.file",
+                format!("the speed profile in {} has not been read", path.display()),
+            )),
+        }
+    }
+
+    /// The profile read from `speed.file`, checked against the run.
+    pub fn set_speed_profile(&mut self, profile: SpeedProfile) -> Result<(), SpecError> {
+        let Speed::File { path, .. } = &self.speed else {
+            return Err(SpecError::new(
+                "speed.file",
+                "the scenario names no speed file",
+            ));
+        };
+        self.speed_m_s = profile.initial_speed_m_s();
+        self.speed = Speed::File {
+            path: path.clone(),
+            profile: Some(profile),
+        };
+        self.check_run()
+    }
+
+    /// A constant speed in place of the scenario's (`--speed-kmh`), m/s.
+    pub fn set_constant_speed(&mut self, speed_m_s: f64) {
+        self.speed_m_s = speed_m_s;
+        self.speed = Speed::Constant(speed_m_s);
+    }
+
+    /// Whether the speed changes during the run.
+    pub fn speed_varies(&self) -> bool {
+        self.speed_profile().is_ok_and(|p| !p.is_constant())
+    }
+
+    /// The distance the leading wheel travels in the run, m.
+    pub fn course_m(&self) -> f64 {
+        match self.speed_profile() {
+            Ok(p) => p.distance_at(self.duration_s),
+            Err(_) => self.speed_m_s * self.duration_s,
+        }
+    }
+
     /// The checks that tie settings together, again after a caller changed a setting (a
     /// command-line override): the record fits `max_output_samples`, and every obstacle lies
     /// on the course the leading wheel travels.
@@ -221,7 +283,29 @@ impl Scenario {
                 ),
             ));
         }
-        let course_m = self.speed_m_s * self.duration_s;
+        if let Ok(profile) = self.speed_profile()
+            && !profile.is_constant()
+            && profile.end_s() < self.duration_s
+        {
+            let key = match self.speed {
+                Speed::File { .. } => "speed.file",
+                _ => "speed.profile",
+            };
+            return Err(SpecError::new(
+                key,
+                format!(
+                    "the profile ends at {} s, before the end of the run (duration_s = {} s): \
+                     a profile covers the whole run, with no gap at its end",
+                    profile.end_s(),
+                    self.duration_s
+                ),
+            ));
+        }
+        // (a profile still in its file is checked when it has been read)
+        let course_m = match self.speed_profile() {
+            Ok(p) => p.distance_at(self.duration_s),
+            Err(_) => return Ok(()),
+        };
         if let Some((i, o)) = self
             .terrain
             .obstacles
@@ -233,11 +317,14 @@ impl Scenario {
                 format!("terrain.obstacles[{i}].at_m"),
                 format!(
                     "{} m lies past the end of the course: the leading wheel travels {:.1} m \
-                     in {} s at {} km/h",
+                     in {} s{}",
                     o.at_m,
                     course_m,
                     self.duration_s,
-                    self.speed_m_s / M_S_PER_KMH
+                    match self.speed {
+                        Speed::Constant(v) => format!(" at {} km/h", v / M_S_PER_KMH),
+                        _ => " along the speed profile".to_string(),
+                    }
                 ),
             ));
         }
@@ -314,7 +401,25 @@ impl IntegratorSpec {
 impl ScenarioSpec {
     pub fn validate(&self) -> Result<Scenario, SpecError> {
         check_name(&self.name)?;
-        let speed_kmh = in_range("speed_kmh", ranges::SPEED_KMH, self.speed_kmh)?;
+        let speed = match (&self.speed, self.speed_kmh) {
+            (Some(_), Some(_)) => {
+                return Err(SpecError::new(
+                    "speed_kmh",
+                    "give either `speed_kmh` or a `[speed]` profile, not both",
+                ));
+            }
+            (Some(spec), None) => spec.validate()?,
+            (None, v) => Speed::Constant(
+                in_range("speed_kmh", ranges::SPEED_KMH, v.unwrap_or(default_speed()))?
+                    * M_S_PER_KMH,
+            ),
+        };
+        let speed_m_s = match &speed {
+            Speed::Constant(v) => *v,
+            Speed::Profile(p) => p.initial_speed_m_s(),
+            // until the file is read (`Scenario::set_speed_profile`)
+            Speed::File { .. } => 0.0,
+        };
         let duration_s = in_range("duration_s", ranges::DURATION_S, self.duration_s)?;
         let rate = in_range("output.rate_hz", ranges::RATE_HZ, self.output.rate_hz)?;
         let max_samples = self
@@ -332,7 +437,8 @@ impl ScenarioSpec {
             name: self.name.clone(),
             vehicle: self.vehicle.clone(),
             model: self.model,
-            speed_m_s: speed_kmh * M_S_PER_KMH,
+            speed_m_s,
+            speed,
             duration_s,
             terrain,
             integrator,
