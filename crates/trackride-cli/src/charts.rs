@@ -63,6 +63,95 @@ pub fn read_csv(path: &Path) -> Result<ChartChannels> {
     Ok(c)
 }
 
+/// The speed and pitch histories of a run whose speed varies (MODEL.md §11), sampled at the
+/// output rate.
+#[derive(Default)]
+pub struct SpeedPitch {
+    pub t_s: Vec<f64>,
+    pub speed_m_s: Vec<f64>,
+    pub pitch_rad: Vec<f64>,
+}
+
+impl trackride_core::Observer for SpeedPitch {
+    fn observe(&mut self, s: &trackride_core::Sample<'_>) {
+        self.t_s.push(s.t_s);
+        self.speed_m_s.push(s.speed_m_s);
+        self.pitch_rad.push(s.state[1]);
+    }
+}
+
+/// The speed and the pitch response to it (`speed.png`, `pitch.png` and their SVGs).
+pub fn write_speed_pitch(dir: &Path, label: &str, c: &SpeedPitch) -> Result<Vec<PathBuf>> {
+    let kmh: Vec<f64> = c.speed_m_s.iter().map(|v| v * 3.6).collect();
+    let deg: Vec<f64> = c.pitch_rad.iter().map(|v| v.to_degrees()).collect();
+    let mut files = Vec::new();
+    for ext in ["png", "svg"] {
+        let p = dir.join(format!("speed.{ext}"));
+        trackride_plot::time_history(
+            &p,
+            &format!("{label}: forward speed"),
+            "speed (km/h)",
+            &[Series {
+                label: "speed",
+                x: &c.t_s,
+                y: &kmh,
+            }],
+        )?;
+        files.push(p);
+        let p = dir.join(format!("pitch.{ext}"));
+        trackride_plot::time_history(
+            &p,
+            &format!("{label}: pitch response (nose down positive)"),
+            "pitch from static (°)",
+            &[Series {
+                label: "hull",
+                x: &c.t_s,
+                y: &deg,
+            }],
+        )?;
+        files.push(p);
+    }
+    Ok(files)
+}
+
+/// Read the speed and pitch histories from a `timeseries.csv` that has a `speed` column (a
+/// run whose speed varies); None without one.
+pub fn read_speed_pitch(path: &Path) -> Result<Option<SpeedPitch>> {
+    let f = trackride_study::input_file::open(path, trackride_study::input_file::MAX_CSV_BYTES)
+        .map_err(|e| anyhow!("cannot read {}: {e}", path.display()))?;
+    let mut r = csv::Reader::from_reader(f);
+    let header = r
+        .headers()
+        .map_err(|e| anyhow!("{}: {e}", path.display()))?
+        .clone();
+    let col = |name: &str| header.iter().position(|h| h == name);
+    let (Some(t), Some(v), Some(p)) = (col("t"), col("speed"), col("pitch")) else {
+        return Ok(None);
+    };
+    let mut c = SpeedPitch::default();
+    for (i, rec) in r.records().enumerate() {
+        let rec = rec.map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        if i == 0 && rec.get(t).map(str::trim) == Some("s") {
+            continue; // the units row
+        }
+        let num = |k: usize| -> Result<f64> {
+            let cell = rec.get(k).unwrap_or("").trim();
+            cell.parse().map_err(|_| {
+                anyhow!(
+                    "{}:{}: column `{}`: `{cell}` is not a number",
+                    path.display(),
+                    i + 2,
+                    &header[k]
+                )
+            })
+        };
+        c.t_s.push(num(t)?);
+        c.speed_m_s.push(num(v)?);
+        c.pitch_rad.push(num(p)?);
+    }
+    Ok(Some(c))
+}
+
 /// Draw all charts into `dir`, using samples at t ≥ `from_s` for the spectra. Returns the files.
 pub fn write(
     dir: &Path,

@@ -155,12 +155,60 @@ pub fn scenario(path: &Path) -> Result<Loaded> {
         Roughness::Measured { file, .. } => Some(measured_survey(&dir.join(file))?),
         _ => None,
     };
+    let mut scenario = scenario;
+    if let trackride_scenario::Speed::File { path: file, .. } = &scenario.speed {
+        let profile = speed_profile(&dir.join(file))?;
+        scenario
+            .set_speed_profile(profile)
+            .map_err(|e| input.spec_error(&e))?;
+    }
     Ok(Loaded {
         scenario,
         vehicle_path,
         vehicle,
         measured_grid: survey.as_ref().map(|s| s.grid),
         measured: survey.map(|s| s.profile),
+    })
+}
+
+/// A speed profile from CSV (`t_s,speed_kmh`; a regular file within
+/// `input_file::MAX_CSV_BYTES`); an error names the file and the line.
+pub fn speed_profile(path: &Path) -> Result<trackride_core::SpeedProfile> {
+    let text =
+        trackride_study::input_file::read_text(path, trackride_study::input_file::MAX_CSV_BYTES)
+            .with_context(|| format!("cannot read the speed file {}", path.display()))?;
+    trackride_scenario::speed::read_csv(&text)
+        .map_err(|e| anyhow!("{}:{}: {}", path.display(), e.line, e.reason))
+}
+
+/// The texts of a scenario's files as `scenario` reads them (the built-in copies of the
+/// shipped examples where the file is missing): the scenario, its vehicle, its measured
+/// terrain and its speed profile, when it names them.
+pub struct ScenarioFiles {
+    pub scenario: String,
+    pub vehicle: Vec<u8>,
+    pub terrain: Option<Vec<u8>>,
+    pub speed: Option<Vec<u8>>,
+}
+
+pub fn scenario_files(path: &Path, l: &Loaded) -> Result<ScenarioFiles> {
+    let dir = path.parent().unwrap_or(Path::new(""));
+    let read = |p: &Path| -> Result<Vec<u8>> {
+        std::fs::read(p).with_context(|| format!("cannot read {}", p.display()))
+    };
+    let terrain = match &l.scenario.terrain.roughness {
+        Roughness::Measured { file, .. } => Some(read(&dir.join(file))?),
+        _ => None,
+    };
+    let speed = match &l.scenario.speed {
+        trackride_scenario::Speed::File { path: file, .. } => Some(read(&dir.join(file))?),
+        _ => None,
+    };
+    Ok(ScenarioFiles {
+        scenario: read_input(path)?.text,
+        vehicle: read_input(&l.vehicle_path)?.text.into_bytes(),
+        terrain,
+        speed,
     })
 }
 

@@ -79,6 +79,8 @@ enum Command {
     Bench(commands::bench::Args),
     /// Write the self-contained report.html of a run's or a study's output directory.
     Report(commands::report::Args),
+    /// Write a scenario as an FMI 3.0 co-simulation FMU (inputs: speed, optionally the ground under each wheel).
+    Fmu(commands::fmu::Args),
 }
 
 fn main() -> ExitCode {
@@ -110,6 +112,7 @@ fn main() -> ExitCode {
         Command::Validate(a) => commands::validate::run(a),
         Command::Bench(a) => commands::bench::run(a),
         Command::Report(a) => commands::report::run(a),
+        Command::Fmu(a) => commands::fmu::run(a),
     };
     let printed = stdout::finish();
     match (result, printed) {

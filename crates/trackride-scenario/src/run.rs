@@ -145,6 +145,12 @@ impl ScenarioRun {
     /// integrator, stepped from outside. Stepped with the scenario's own speeds it gives the
     /// run's time histories (docs/COSIM.md gives the agreement measured).
     pub fn simulator(&self) -> Result<Simulator, RunError> {
+        Ok(Simulator::new(self.simulator_parts())?)
+    }
+
+    /// What `simulator` builds its simulator from (owned copies of the run's equations,
+    /// controller, wheel paths and terrain).
+    pub fn simulator_parts(&self) -> SimulatorParts {
         let model: Box<dyn Formulation + Send> = match &self.vehicle.equations {
             crate::Equations::Paper => Box::new(self.prepared().model.clone()),
             crate::Equations::Multibody(m) => Box::new((**m).clone()),
@@ -154,14 +160,14 @@ impl ScenarioRun {
             .controller
             .clone()
             .map(|c| Box::new(c) as Box<dyn Controller + Send>);
-        Ok(Simulator::new(SimulatorParts {
+        SimulatorParts {
             model,
             controller,
             path: self.prepared().path.clone(),
             terrain: Some(self.profiles.enveloped.clone()),
             integrator: self.params.integrator,
             initial_speed_m_s: self.speed.initial_speed_m_s(),
-        })?)
+        }
     }
 
     /// The formulation this run integrates.

@@ -39,6 +39,8 @@ pub struct SeriesLayout {
     /// Controlled stations with a semi-active damper, and with an actuator.
     semi_active: Vec<usize>,
     active: Vec<usize>,
+    /// The speed columns (a run whose speed varies).
+    speed: bool,
 }
 
 impl SeriesLayout {
@@ -73,6 +75,7 @@ impl SeriesLayout {
             bar,
             semi_active: Vec::new(),
             active: Vec::new(),
+            speed: false,
         }
     }
 
@@ -100,6 +103,17 @@ impl SeriesLayout {
             layout.semi_active = stations;
         }
         layout
+    }
+
+    /// The same columns, and `speed` (m/s) and `longitudinal_acc` (m/s²) last when the speed
+    /// varies (MODEL.md §11; a constant-speed run keeps its columns).
+    pub fn with_speed(mut self, varies: bool) -> SeriesLayout {
+        if varies {
+            self.names
+                .extend(["speed".to_string(), "longitudinal_acc".to_string()]);
+            self.speed = true;
+        }
+        self
     }
 
     /// Column names, in order.
@@ -146,6 +160,9 @@ impl SeriesLayout {
         let (force, power) = (st.actuator_force_n(), st.actuator_power_w());
         out.extend(self.active.iter().map(|&k| force[k]));
         out.extend(self.active.iter().map(|&k| power[k]));
+        if self.speed {
+            out.extend_from_slice(&[s.speed_m_s, s.longitudinal_acc_m_s2]);
+        }
     }
 }
 

@@ -43,7 +43,10 @@ pub fn run(a: Args) -> Result<()> {
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_else(|| "run".into())
     });
-    let files = charts::write(&out, &label, &c, 1.0 / dt, skip)?;
+    let mut files = charts::write(&out, &label, &c, 1.0 / dt, skip)?;
+    if let Some(sp) = charts::read_speed_pitch(&a.timeseries)? {
+        files.extend(charts::write_speed_pitch(&out, &label, &sp)?);
+    }
     for f in files {
         println!("wrote {}", f.display());
     }

@@ -140,7 +140,7 @@ pub fn run(a: Args) -> Result<()> {
         sc.duration_s = in_range("--duration", ranges::DURATION_S, d)?;
     }
     if let Some(v) = a.speed_kmh {
-        sc.speed_m_s = in_range("--speed-kmh", ranges::SPEED_KMH, v)? * M_S_PER_KMH;
+        sc.set_constant_speed(in_range("--speed-kmh", ranges::SPEED_KMH, v)? * M_S_PER_KMH);
     }
     if let Some(m) = a.model {
         sc.model = m.kind();
@@ -201,17 +201,24 @@ pub fn run(a: Args) -> Result<()> {
     let sc = &run.scenario;
     let stats_from = run.statistics_from_s;
     let out = RunDir::create(&out_path)?;
+    let varies = !run.speed.is_constant();
     let series =
-        SeriesLayout::with_control(&run.prepared().vehicle, run.vehicle.controller.as_ref());
+        SeriesLayout::with_control(&run.prepared().vehicle, run.vehicle.controller.as_ref())
+            .with_speed(varies);
     let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series, a.units_row)?;
     let mut channels = ChartChannels::default();
+    let mut speed_pitch = SpeedPitch::default();
     let mut watch = (
         AttitudePeaks::new(stats_from),
         RunProgress::new(sc.duration_s),
     );
     let t_run = Instant::now();
     let result = {
-        let mut observers = (&mut watch, (&mut csv, a.plots.then_some(&mut channels)));
+        let charts = (
+            a.plots.then_some(&mut channels),
+            (a.plots && varies).then_some(&mut speed_pitch),
+        );
+        let mut observers = (&mut watch, (&mut csv, charts));
         run.integrate(&mut observers)
     };
     watch.1.finish();
@@ -249,6 +256,12 @@ pub fn run(a: Args) -> Result<()> {
         json!(l.vehicle_path.display().to_string()),
     );
     obj.insert("speed_kmh".into(), json!(sc.speed_m_s / M_S_PER_KMH));
+    if varies {
+        obj.insert(
+            "speed_profile".into(),
+            speed_summary(&run.speed, sc.duration_s),
+        );
+    }
     obj.insert("seed".into(), json!(sc.terrain.seed));
     obj.insert("model".into(), json!(sc.model));
     obj.insert("terrain".into(), l.terrain_description(&run.profiles));
@@ -288,7 +301,11 @@ pub fn run(a: Args) -> Result<()> {
     );
     let text = json_output::pretty(&report, &out.shown("summary.json"))?;
     let charts = if a.plots {
-        charts::write(out.path(), &name, &channels, sc.output_rate_hz, stats_from)?
+        let mut files = charts::write(out.path(), &name, &channels, sc.output_rate_hz, stats_from)?;
+        if varies {
+            files.extend(charts::write_speed_pitch(out.path(), &name, &speed_pitch)?);
+        }
+        files
     } else {
         Vec::new()
     };
@@ -308,14 +325,24 @@ pub fn run(a: Args) -> Result<()> {
         return Ok(());
     }
     let s = &summary;
+    let speed = if varies {
+        let p = &run.speed;
+        format!(
+            "speed profile {:.1} → {:.1} km/h (|a_x| up to {:.2} m/s²)",
+            p.initial_speed_m_s() / M_S_PER_KMH,
+            p.speed_at(sc.duration_s) / M_S_PER_KMH,
+            p.max_abs_acc_m_s2()
+        )
+    } else {
+        format!("{:.1} km/h", sc.speed_m_s / M_S_PER_KMH)
+    };
     println!(
-        "{name}: {}, {:.1} km/h, {:.1} s simulated (statistics from {:.2} s, after the {} m fade-in)",
+        "{name}: {}, {speed}, {:.1} s simulated (statistics from {:.2} s, after the {} m fade-in)",
         if l.vehicle.name.is_empty() {
             l.vehicle_path.display().to_string()
         } else {
             l.vehicle.name.clone()
         },
-        sc.speed_m_s / M_S_PER_KMH,
         sc.duration_s,
         stats_from,
         sc.terrain.ramp_m
@@ -452,4 +479,18 @@ pub fn run(a: Args) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// The speed and pitch histories of a run whose speed varies (the speed chart).
+pub use crate::charts::SpeedPitch;
+
+/// `summary.json`'s `speed_profile`: the profile's extremes and the distance driven.
+fn speed_summary(p: &trackride_core::SpeedProfile, duration_s: f64) -> serde_json::Value {
+    json!({
+        "initial_kmh": p.initial_speed_m_s() / M_S_PER_KMH,
+        "final_kmh": p.speed_at(duration_s) / M_S_PER_KMH,
+        "max_kmh": p.max_speed_m_s() / M_S_PER_KMH,
+        "max_abs_acc_m_s2": p.max_abs_acc_m_s2(),
+        "distance_m": p.distance_at(duration_s),
+    })
 }
