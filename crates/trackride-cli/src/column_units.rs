@@ -14,6 +14,8 @@ const HULL: &[(&str, &str)] = &[
     ("roll_acc", "rad/s^2"),
     ("driver_acc", "m/s^2"),
     ("driver_disp", "m"),
+    ("speed", "m/s"),
+    ("longitudinal_acc", "m/s^2"),
 ];
 
 /// Per-station column prefixes, the unit suffix of their names, and the unit as written in
@@ -60,7 +62,7 @@ mod tests {
         let m113: VehicleSpec =
             toml::from_str(include_str!("../../../examples/m113-vehicle.toml")).unwrap();
         for spec in [VehicleSpec::default(), m113] {
-            let layout = SeriesLayout::new(&spec.validate().unwrap());
+            let layout = SeriesLayout::new(&spec.validate().unwrap()).with_speed(true);
             for c in layout.names() {
                 assert!(unit_of(c).is_some(), "no unit for {c}");
             }
