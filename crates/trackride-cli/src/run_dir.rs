@@ -386,16 +386,17 @@ mod tests {
         let tmp = tempfile::tempdir().unwrap();
         let out = tmp.path().join("run");
         let first = RunDir::create(&out).unwrap();
-        first.write("a.csv", b"1").unwrap();
+        first.write("terrain.csv", b"1").unwrap();
         first.write("summary.json", b"{}").unwrap();
         assert!(!out.exists(), "nothing appears before the commit");
         first.commit().unwrap();
-        assert_eq!(listing(&out), [MARKER, "a.csv", "summary.json"]);
+        assert_eq!(listing(&out), [MARKER, "summary.json", "terrain.csv"]);
 
+        // a run's own file that the next run does not write goes with the swap
         let second = RunDir::create(&out).unwrap();
         second.write("summary.json", b"{\"new\":1}").unwrap();
         assert_eq!(
-            fs::read(out.join("a.csv")).unwrap(),
+            fs::read(out.join("terrain.csv")).unwrap(),
             b"1",
             "old outputs until the commit"
         );
