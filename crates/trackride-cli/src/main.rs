@@ -14,7 +14,6 @@ macro_rules! eprintln {
     ($($arg:tt)*) => { $crate::stdout::eprint(format_args!($($arg)*), true) };
 }
 
-mod attitude_peaks;
 mod charts;
 mod column_units;
 mod commands;
@@ -22,11 +21,9 @@ mod decimal;
 mod files;
 mod interrupt;
 mod json_output;
-mod loading;
 mod progress;
 mod run_dir;
 mod run_files;
-mod run_inputs;
 mod stdout;
 mod timeseries;
 
@@ -63,8 +60,10 @@ enum Command {
     Comfort(commands::comfort::Args),
     /// Draw the charts of a simulation from its timeseries.csv.
     Plot(commands::plot::Args),
-    /// Run a parametric study (parameters by their path in the scenario or vehicle file), resumable.
+    /// Run a parametric study (parameters by their path in the scenario or vehicle file), resumable; or one shard of it.
     Sweep(commands::sweep::Args),
+    /// Join the finished shards of a study (sweep --shard i/N) into the files of an unsharded sweep.
+    Merge(commands::merge::Args),
     /// The paper's Table 2 and Figs. 3-8 for both pressure cases, default and calibrated files.
     Paper(commands::paper::Args),
     /// Fit parameters within bounds to target metrics (least squares on log ratios, Nelder-Mead).
@@ -103,6 +102,7 @@ fn main() -> ExitCode {
         Command::Comfort(a) => commands::comfort::run(a),
         Command::Plot(a) => commands::plot::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Merge(a) => commands::merge::run(a),
         Command::Paper(a) => commands::paper::run(a),
         Command::Calibrate(a) => commands::calibrate::run(a),
         Command::RideLimit(a) => commands::ride_limit::run(a),

@@ -147,3 +147,140 @@ fn simulate_gives_the_sweep_row_of_the_same_case() {
         }
     }
 }
+
+fn trackride(args: &[&std::ffi::OsStr]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_trackride"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn shard(out: &Path, spec: &str) {
+    let o = trackride(&[
+        "sweep".as_ref(),
+        study().as_os_str(),
+        "--shard".as_ref(),
+        spec.as_ref(),
+        "--out".as_ref(),
+        out.as_os_str(),
+        "--threads".as_ref(),
+        "1".as_ref(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+fn merge(dirs: &[PathBuf], out: &Path) -> std::process::Output {
+    let mut args: Vec<&std::ffi::OsStr> = vec!["merge".as_ref()];
+    args.extend(dirs.iter().map(|d| d.as_os_str()));
+    args.extend(["--out".as_ref(), out.as_os_str(), "--no-charts".as_ref()]);
+    trackride(&args)
+}
+
+/// Three shards (10, 10 and 10 of the 30 runs, interleaved), one of them killed part-way and
+/// resumed, merged in another order: the bytes of the unsharded sweep.
+#[test]
+fn sharded_and_merged_gives_the_same_bytes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dirs: Vec<PathBuf> = (1..=3)
+        .map(|i| tmp.path().join(format!("shard-{i}")))
+        .collect();
+    shard(&dirs[0], "1/3");
+    shard(&dirs[2], "3/3");
+    // shard 2/3 killed after 3 of its 10 runs, then resumed
+    let mut child = Command::new(env!("CARGO_BIN_EXE_trackride"))
+        .arg("sweep")
+        .arg(study())
+        .args(["--shard", "2/3", "--threads", "1", "--out"])
+        .arg(&dirs[1])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    while rows(&dirs[1]) < 3 && child.try_wait().unwrap().is_none() {
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(rows(&dirs[1]) < 10, "shard 2/3 was to be killed part-way");
+    assert!(!dirs[1].join("shard.json").exists());
+    // an unfinished shard is a gap
+    let o = merge(&dirs, &tmp.path().join("early"));
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("not a finished shard"), "{err}");
+    shard(&dirs[1], "2/3");
+    assert_eq!(rows(&dirs[1]), 10);
+    let merged = tmp.path().join("merged");
+    let o = merge(
+        &[dirs[2].clone(), dirs[0].clone(), dirs[1].clone()],
+        &merged,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_same_files(reference(), &merged, "shards 1-3/3 merged");
+
+    // a missing shard is a gap, one given twice an overlap
+    let o = merge(&dirs[..2], &tmp.path().join("gap"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        o.status.code() == Some(1) && err.contains("gap: shard 3/3 is missing"),
+        "{err}"
+    );
+    let twice = [
+        dirs[0].clone(),
+        dirs[1].clone(),
+        dirs[2].clone(),
+        dirs[0].clone(),
+    ];
+    let o = merge(&twice, &tmp.path().join("overlap"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        o.status.code() == Some(1) && err.contains("overlap: shard 1/3"),
+        "{err}"
+    );
+}
+
+#[test]
+fn bad_shard_specs_and_foreign_shards_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    for (spec, says) in [
+        ("3/2", "numbered from 1 to 2"),
+        ("0/4", "numbered from 1 to 4"),
+        ("1/0", "at least 1"),
+        ("a/b", "write i/N"),
+    ] {
+        let out = tmp.path().join("never");
+        let o = trackride(&[
+            "sweep".as_ref(),
+            study().as_os_str(),
+            "--shard".as_ref(),
+            spec.as_ref(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "--shard {spec}: {err}");
+        assert!(
+            err.contains("--shard") && err.contains(says),
+            "--shard {spec}: {err}"
+        );
+        assert!(!out.exists(), "--shard {spec} wrote {}", out.display());
+    }
+    // shard 2/2 of another study (the damper study) beside shard 1/2 of this one
+    let ours = tmp.path().join("ours");
+    shard(&ours, "1/2");
+    let theirs = tmp.path().join("theirs");
+    let o = trackride(&[
+        "sweep".as_ref(),
+        examples().join("study-damper.toml").as_os_str(),
+        "--shard".as_ref(),
+        "2/2".as_ref(),
+        "--out".as_ref(),
+        theirs.as_os_str(),
+        "--no-charts".as_ref(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = merge(&[ours, theirs], &tmp.path().join("merged"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("merge shards of one study"), "{err}");
+}

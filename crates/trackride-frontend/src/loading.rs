@@ -1,13 +1,16 @@
-//! From file names to validated library objects: the scenario, its vehicle, its measured
-//! terrain. The paper's example files are built in, so `trackride simulate` (the calibrated
-//! case A) and `trackride paper` run from any directory.
+//! From file names (or tables given in memory) to validated library objects: the scenario,
+//! its vehicle, its measured terrain, with dotted-key assignments applied before the files are
+//! read. The paper's example files are built in, so `trackride simulate` (the calibrated case
+//! A) and `trackride paper` run from any directory.
 
-use crate::files::Input;
+use crate::input::{Input, suggestion};
 use anyhow::{Context, Result, anyhow};
+use serde::de::DeserializeOwned;
 use std::path::{Path, PathBuf};
-use trackride_core::Prepared;
 use trackride_core::vehicle::{Vehicle, VehicleSpec};
+use trackride_core::{Prepared, SpecError};
 use trackride_scenario::{Scenario, ScenarioSpec};
+use trackride_study::{FileKind, ParamPath};
 use trackride_terrain::measured::{Survey, SurveyGrid};
 use trackride_terrain::{Profile, Roughness, TerrainProfiles};
 
@@ -92,6 +95,17 @@ pub fn vehicle(path: &Path) -> Result<(Input, Vehicle)> {
     Ok((input, vehicle))
 }
 
+/// A vehicle from a file or a table, with `assignments` (vehicle keys) set in it first.
+pub fn vehicle_from(source: &Source, assignments: &[(ParamPath, toml::Value)]) -> Result<Vehicle> {
+    let sets = of_file(assignments, FileKind::Vehicle);
+    if let (Source::File(path), true) = (source, sets.is_empty()) {
+        return vehicle(path).map(|(_, v)| v);
+    }
+    let (spec, input): (VehicleSpec, _) = parse_with(source, &sets)?;
+    spec.validate()
+        .map_err(|e| source.spec_error(input.as_ref(), &e))
+}
+
 pub fn prepare(path: &Path, vehicle: Vehicle) -> Result<Prepared> {
     Prepared::new(vehicle).map_err(|e| anyhow!("{}: {e}", path.display()))
 }
@@ -144,13 +158,124 @@ impl Loaded {
 }
 
 pub fn scenario(path: &Path) -> Result<Loaded> {
-    let input = read_input(path)?;
-    let spec: ScenarioSpec = input.parse_toml()?;
-    let scenario = spec.validate().map_err(|e| input.spec_error(&e))?;
-    let dir = path.parent().unwrap_or(Path::new(""));
-    let vehicle_path = dir.join(&scenario.vehicle);
-    let (_, vehicle) = vehicle(&vehicle_path)
-        .with_context(|| format!("in the vehicle named by {}", path.display()))?;
+    scenario_from(&Source::File(path.to_path_buf()), None, &[])
+}
+
+/// Where a scenario or a vehicle comes from: a file (a missing `examples/paper-*.toml` is the
+/// built-in copy), or a table given in memory, named `label` in messages, whose relative paths
+/// are relative to `dir`.
+#[derive(Clone, Debug)]
+pub enum Source {
+    File(PathBuf),
+    Table {
+        label: String,
+        table: toml::Table,
+        dir: PathBuf,
+    },
+}
+
+impl Source {
+    /// How messages and `summary.json` name it.
+    pub fn name(&self) -> PathBuf {
+        match self {
+            Source::File(p) => p.clone(),
+            Source::Table { label, .. } => PathBuf::from(label),
+        }
+    }
+
+    /// The directory its relative paths start from.
+    pub fn dir(&self) -> PathBuf {
+        match self {
+            Source::File(p) => p.parent().unwrap_or(Path::new("")).to_path_buf(),
+            Source::Table { dir, .. } => dir.clone(),
+        }
+    }
+
+    fn spec_error(&self, input: Option<&Input>, e: &SpecError) -> anyhow::Error {
+        match input {
+            Some(i) => i.spec_error(e),
+            None => anyhow!("{}: {e}", self.name().display()),
+        }
+    }
+}
+
+/// The assignments to keys of `file`.
+fn of_file(
+    assignments: &[(ParamPath, toml::Value)],
+    file: FileKind,
+) -> Vec<&(ParamPath, toml::Value)> {
+    assignments.iter().filter(|(p, _)| p.file == file).collect()
+}
+
+/// The document of `source` with `sets` applied, deserialised into `T`; an error names the
+/// key (its dotted path), an unknown key gets a "did you mean".
+fn parse_with<T: DeserializeOwned>(
+    source: &Source,
+    sets: &[&(ParamPath, toml::Value)],
+) -> Result<(T, Option<Input>)> {
+    let (mut table, input) = match source {
+        Source::File(path) => {
+            let input = read_input(path)?;
+            (input.parse_toml::<toml::Table>()?, Some(input))
+        }
+        Source::Table { table, .. } => (table.clone(), None),
+    };
+    for (p, v) in sets {
+        p.set(&mut table, v.clone())
+            .map_err(|e| anyhow!("{}: {e}", source.name().display()))?;
+    }
+    // the path to the failing key, which a table (unlike a file's text) cannot point at
+    let spec = serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(
+        |e: serde_path_to_error::Error<toml::de::Error>| {
+            let message = e.inner().message().to_string();
+            let key = e.path().to_string();
+            let key = if key.is_empty() || key == "." {
+                String::new()
+            } else {
+                format!("`{key}`: ")
+            };
+            anyhow!(
+                "{}: {key}{message}{}",
+                source.name().display(),
+                suggestion(&message)
+            )
+        },
+    )?;
+    Ok((spec, input))
+}
+
+/// A scenario with everything it refers to, loaded and validated: from `source`, its vehicle
+/// from `vehicle` when given (else the file the scenario names, relative to it), with
+/// `assignments` (scenario and vehicle keys by their dotted paths) set first.
+pub fn scenario_from(
+    source: &Source,
+    vehicle: Option<&Source>,
+    assignments: &[(ParamPath, toml::Value)],
+) -> Result<Loaded> {
+    let sets = of_file(assignments, FileKind::Scenario);
+    let name = source.name();
+    let scenario = match (source, sets.is_empty()) {
+        (Source::File(path), true) => {
+            let input = read_input(path)?;
+            let spec: ScenarioSpec = input.parse_toml()?;
+            spec.validate().map_err(|e| input.spec_error(&e))?
+        }
+        _ => {
+            let (spec, input): (ScenarioSpec, _) = parse_with(source, &sets)?;
+            spec.validate()
+                .map_err(|e| source.spec_error(input.as_ref(), &e))?
+        }
+    };
+    let dir = source.dir();
+    let (vehicle_path, vehicle) = match vehicle {
+        Some(v) => (v.name(), vehicle_from(v, assignments)?),
+        None => {
+            let path = dir.join(&scenario.vehicle);
+            let v = vehicle_from(&Source::File(path.clone()), assignments)
+                .with_context(|| format!("in the vehicle named by {}", name.display()))?;
+            (path, v)
+        }
+    };
     let survey = match &scenario.terrain.roughness {
         Roughness::Measured { file, .. } => Some(measured_survey(&dir.join(file))?),
         _ => None,

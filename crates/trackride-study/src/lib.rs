@@ -6,6 +6,8 @@
 //!   set by their dotted path in the parsed TOML ([`ParamPath`]).
 //! - [`sweep()`]: runs the missing (case, seed) runs in parallel, storing each as it finishes
 //!   (`results.jsonl`, `results.csv`), resumable, independent of the thread count.
+//! - [`shard`]: one of N deterministic slices of a study's runs, and the merge of the
+//!   finished slices into the files of an unsharded sweep.
 //! - [`paper`]: the paper's Table 2 and the data of its Figs. 3-8.
 //! - [`calibrate`]: weighted least squares on log ratios by Nelder–Mead within bounds.
 
@@ -21,6 +23,7 @@ pub mod paper;
 pub mod param_path;
 pub mod plan;
 pub mod progress;
+pub mod shard;
 pub mod simulate;
 pub mod store;
 pub mod study_spec;
@@ -32,5 +35,6 @@ pub use layout::StudyLayout;
 pub use param_path::{FileKind, ParamPath};
 pub use plan::{Case, Parameter, Study};
 pub use progress::ProgressMode;
+pub use shard::{Shard, merge};
 pub use study_spec::StudySpec;
 pub use sweep::{SweepOptions, SweepReport, in_pool, sweep};

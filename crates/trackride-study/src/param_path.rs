@@ -76,10 +76,12 @@ impl ParamPath {
             first if has(scenario_keys(), first) => (FileKind::Scenario, keys),
             first if has(vehicle_keys(), first) => (FileKind::Vehicle, keys),
             first => {
+                let all: Vec<&String> = scenario_keys().iter().chain(vehicle_keys()).collect();
                 return Err(format!(
-                    "unknown parameter path `{text}`: `{first}` is neither a scenario key ({}) nor a vehicle key ({})",
+                    "unknown parameter path `{text}`: `{first}` is neither a scenario key ({}) nor a vehicle key ({}){}",
                     scenario_keys().join(", "),
-                    vehicle_keys().join(", ")
+                    vehicle_keys().join(", "),
+                    did_you_mean(first, &all)
                 ));
             }
         };
@@ -89,8 +91,9 @@ impl ParamPath {
         };
         if !has(top, &keys[0]) {
             return Err(format!(
-                "unknown parameter path `{text}`: the {file} file has no key `{}`",
-                keys[0]
+                "unknown parameter path `{text}`: the {file} file has no key `{}`{}",
+                keys[0],
+                did_you_mean(&keys[0], &top.iter().collect::<Vec<_>>())
             ));
         }
         Ok(ParamPath { file, keys })
@@ -157,6 +160,18 @@ impl fmt::Display for ParamPath {
         } else {
             f.write_str(&joined)
         }
+    }
+}
+
+/// " (did you mean `x`?)" for the candidate nearest `got`, when one is near.
+fn did_you_mean(got: &str, candidates: &[&String]) -> String {
+    let best = candidates
+        .iter()
+        .map(|c| (strsim::jaro_winkler(got, c), c))
+        .max_by(|a, b| a.0.total_cmp(&b.0));
+    match best {
+        Some((score, c)) if score > 0.75 => format!(" (did you mean `{c}`?)"),
+        _ => String::new(),
     }
 }
 
@@ -229,11 +244,11 @@ mod tests {
             FileKind::Scenario
         );
         assert!(ParamPath::parse("name").unwrap_err().contains("both"));
-        assert!(
-            ParamPath::parse("suspenion.x")
-                .unwrap_err()
-                .contains("unknown parameter path")
-        );
+        let e = ParamPath::parse("suspenion.x").unwrap_err();
+        assert!(e.contains("unknown parameter path"), "{e}");
+        assert!(e.contains("(did you mean `suspension`?)"), "{e}");
+        let e = ParamPath::parse("vehicle.dampr.coefficient_n_s_per_m").unwrap_err();
+        assert!(e.contains("(did you mean `damper`?)"), "{e}");
         assert!(ParamPath::parse("vehicle.speed_kmh").is_err());
         assert!(ParamPath::parse("terrain..class").is_err());
     }

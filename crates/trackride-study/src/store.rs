@@ -8,6 +8,7 @@
 use crate::error::StudyError;
 use crate::metrics::METRICS;
 use crate::plan::Study;
+use crate::shard::Shard;
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 use std::fs::{File, OpenOptions};
@@ -82,6 +83,16 @@ impl Store {
     /// Open `dir` for `study`: read earlier rows (dropping a torn last line), reject rows of
     /// another study or of changed base files, rewrite both files in order, open them to append.
     pub fn open(dir: &Path, study: &Study) -> Result<Store, StudyError> {
+        Store::open_shard(dir, study, None)
+    }
+
+    /// As `open`, for the runs of one shard (rows of other shards are refused); `None`: the
+    /// whole study.
+    pub fn open_shard(
+        dir: &Path,
+        study: &Study,
+        shard: Option<Shard>,
+    ) -> Result<Store, StudyError> {
         std::fs::create_dir_all(dir).map_err(write_err(dir))?;
         let lock_path = dir.join(LOCK);
         let lock = OpenOptions::new()
@@ -103,20 +114,19 @@ impl Store {
         for name in [JSONL, CSV, "cases.csv"] {
             let _ = std::fs::remove_file(tmp_path(&dir.join(name)));
         }
-        let mut columns: Vec<String> = vec!["case".into(), "seed".into()];
-        columns.extend(study.parameters.iter().map(|p| p.name.clone()));
-        columns.push("status".into());
-        columns.extend(METRICS.iter().map(|m| m.to_string()));
-        columns.push("error".into());
-
+        let names: Vec<String> = study.parameters.iter().map(|p| p.name.clone()).collect();
+        let columns = columns(&names);
+        let n_seeds = study.seeds.len();
         let expected: HashMap<(&str, u64), (usize, &str)> = study
             .cases
             .iter()
             .flat_map(|c| {
-                study
-                    .seeds
-                    .iter()
-                    .map(move |&s| ((c.key.as_str(), s), (c.index, c.fingerprint.as_str())))
+                study.seeds.iter().enumerate().filter_map(move |(k, &s)| {
+                    let run = c.index * n_seeds + k;
+                    shard
+                        .is_none_or(|sh| sh.contains(run))
+                        .then_some(((c.key.as_str(), s), (c.index, c.fingerprint.as_str())))
+                })
             })
             .collect();
         let jsonl_path = dir.join(JSONL);
@@ -136,10 +146,14 @@ impl Store {
                     continue;
                 };
                 let Some(&(case, fingerprint)) = expected.get(&(row.key.as_str(), row.seed)) else {
+                    let part = match shard {
+                        Some(sh) => format!("shard {sh} of the study"),
+                        None => "the study".to_string(),
+                    };
                     return Err(StudyError::Foreign {
                         path: jsonl_path,
                         reason: format!(
-                            "holds a run (`{}`, seed {}) that is not in the study {}: use another --out",
+                            "holds a run (`{}`, seed {}) that is not in {part} {}: use another --out",
                             row.key,
                             row.seed,
                             study.file.display()
@@ -243,24 +257,7 @@ impl Store {
     }
 
     fn record(&self, row: &Row) -> Vec<String> {
-        let mut r = vec![row.case.to_string(), row.seed.to_string()];
-        r.extend(
-            self.columns[2..]
-                .iter()
-                .take_while(|c| *c != "status")
-                .map(|c| row.parameters.get(c).cloned().unwrap_or_default()),
-        );
-        r.push(row.status.clone());
-        r.extend(METRICS.iter().map(|m| {
-            row.metrics
-                .get(*m)
-                .copied()
-                .flatten()
-                .map(|v| format!("{v}"))
-                .unwrap_or_default()
-        }));
-        r.push(row.error.clone().unwrap_or_default());
-        r
+        record(&self.columns, row)
     }
 
     /// The stored rows in (case, seed-position) order.
@@ -292,31 +289,67 @@ impl Store {
 
     /// Rewrite both files from the rows held, in order, atomically.
     fn rewrite(&self, study: &Study) -> Result<(), StudyError> {
-        let rows = self.sorted_rows(study);
-        let mut jsonl = String::new();
-        for r in &rows {
-            jsonl.push_str(&serde_json::to_string(r).map_err(|e| StudyError::Write {
-                path: self.dir.join(JSONL),
-                source: std::io::Error::other(e),
-            })?);
-            jsonl.push('\n');
-        }
-        let csv_path = self.dir.join(CSV);
-        let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record(&self.columns)
-            .map_err(|e| csv_err(&csv_path, e))?;
-        for r in &rows {
-            w.write_record(self.record(r))
-                .map_err(|e| csv_err(&csv_path, e))?;
-        }
-        let csv_bytes = w.into_inner().map_err(|e| StudyError::Write {
-            path: csv_path.clone(),
-            source: std::io::Error::other(e.to_string()),
-        })?;
-        write_atomic(&self.dir.join(JSONL), jsonl.as_bytes())?;
-        write_atomic(&csv_path, &csv_bytes)?;
-        Ok(())
+        write_ordered(&self.dir, &self.columns, &self.sorted_rows(study))
     }
+}
+
+/// The columns of `results.csv` for a study varying the parameters `names`.
+pub fn columns(names: &[String]) -> Vec<String> {
+    let mut columns: Vec<String> = vec!["case".into(), "seed".into()];
+    columns.extend(names.iter().cloned());
+    columns.push("status".into());
+    columns.extend(METRICS.iter().map(|m| m.to_string()));
+    columns.push("error".into());
+    columns
+}
+
+/// One line of `results.csv`.
+fn record(columns: &[String], row: &Row) -> Vec<String> {
+    let mut r = vec![row.case.to_string(), row.seed.to_string()];
+    r.extend(
+        columns[2..]
+            .iter()
+            .take_while(|c| *c != "status")
+            .map(|c| row.parameters.get(c).cloned().unwrap_or_default()),
+    );
+    r.push(row.status.clone());
+    r.extend(METRICS.iter().map(|m| {
+        row.metrics
+            .get(*m)
+            .copied()
+            .flatten()
+            .map(|v| format!("{v}"))
+            .unwrap_or_default()
+    }));
+    r.push(row.error.clone().unwrap_or_default());
+    r
+}
+
+/// Write `results.jsonl` and `results.csv` of `rows` (in the order given) into `dir`,
+/// each atomically.
+pub fn write_ordered(dir: &Path, columns: &[String], rows: &[Row]) -> Result<(), StudyError> {
+    let mut jsonl = String::new();
+    for r in rows {
+        jsonl.push_str(&serde_json::to_string(r).map_err(|e| StudyError::Write {
+            path: dir.join(JSONL),
+            source: std::io::Error::other(e),
+        })?);
+        jsonl.push('\n');
+    }
+    let csv_path = dir.join(CSV);
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(columns).map_err(|e| csv_err(&csv_path, e))?;
+    for r in rows {
+        w.write_record(record(columns, r))
+            .map_err(|e| csv_err(&csv_path, e))?;
+    }
+    let csv_bytes = w.into_inner().map_err(|e| StudyError::Write {
+        path: csv_path.clone(),
+        source: std::io::Error::other(e.to_string()),
+    })?;
+    write_atomic(&dir.join(JSONL), jsonl.as_bytes())?;
+    write_atomic(&csv_path, &csv_bytes)?;
+    Ok(())
 }
 
 /// Write through a temporary file and rename, so a kill never leaves a half-written file.

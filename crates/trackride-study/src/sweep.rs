@@ -6,6 +6,7 @@ use crate::error::StudyError;
 use crate::metrics::{self, METRICS};
 use crate::plan::{Case, Study};
 use crate::progress::{Progress, ProgressMode};
+use crate::shard::{self, Shard};
 use crate::simulate::{self, Ignore};
 use crate::store::{Row, Store};
 use rayon::prelude::*;
@@ -23,6 +24,8 @@ pub struct SweepOptions {
     pub progress: ProgressMode,
     /// Draw the metric-against-parameter charts when the sweep completes.
     pub charts: bool,
+    /// Run one slice of the study only (`shard`).
+    pub shard: Option<Shard>,
 }
 
 impl Default for SweepOptions {
@@ -32,6 +35,7 @@ impl Default for SweepOptions {
             stop_after_runs: None,
             progress: ProgressMode::Quiet,
             charts: true,
+            shard: None,
         }
     }
 }
@@ -99,14 +103,14 @@ pub fn sweep(
     out_dir: &Path,
     options: &SweepOptions,
 ) -> Result<SweepReport, StudyError> {
-    let store = Store::open(out_dir, study)?;
-    let todo: Vec<(&Case, u64)> = study
-        .cases
-        .iter()
-        .flat_map(|c| study.seeds.iter().map(move |&s| (c, s)))
+    let store = Store::open_shard(out_dir, study, options.shard)?;
+    let todo: Vec<(&Case, u64)> = runs(study, options.shard)
+        .into_iter()
         .filter(|(c, s)| !store.has(&c.key, *s))
         .collect();
-    let total = study.run_count();
+    let total = options
+        .shard
+        .map_or(study.run_count(), |s| s.size(study.run_count()));
     let skipped = total - todo.len();
     let progress = Progress::new(options.progress, total, skipped);
     let started = AtomicUsize::new(0);
@@ -142,13 +146,7 @@ pub fn sweep(
     let complete = store.len() == total;
     let rows = store.sorted_rows(study);
     if complete {
-        store.close(study)?;
-        let layout = study.layout();
-        layout.write(out_dir)?;
-        charts::write_case_table(&layout, &rows, out_dir)?;
-        if options.charts {
-            charts::write_charts(&layout, &rows, out_dir)?;
-        }
+        finish(study, &store, out_dir, options.charts, options.shard)?;
     }
     let failed = rows.iter().filter(|r| r.status != "ok").count();
     Ok(SweepReport {
@@ -159,6 +157,44 @@ pub fn sweep(
         complete,
         rows,
     })
+}
+
+/// The (case, seed) runs of `study` in order, or those of one shard.
+pub fn runs(study: &Study, shard: Option<Shard>) -> Vec<(&Case, u64)> {
+    study
+        .cases
+        .iter()
+        .flat_map(|c| study.seeds.iter().map(move |&s| (c, s)))
+        .enumerate()
+        .filter(|(k, _)| shard.is_none_or(|s| s.contains(*k)))
+        .map(|(_, r)| r)
+        .collect()
+}
+
+/// The files of a study whose runs are all in `store`: both results files rewritten in
+/// order, `study.json`, and `cases.csv` and the charts (when `charts`), or, for a shard,
+/// `shard.json` (the per-case table and the charts come with the merge).
+pub fn finish(
+    study: &Study,
+    store: &Store,
+    out_dir: &Path,
+    charts: bool,
+    shard: Option<Shard>,
+) -> Result<(), StudyError> {
+    let rows = store.sorted_rows(study);
+    store.close(study)?;
+    let layout = study.layout();
+    layout.write(out_dir)?;
+    match shard {
+        Some(s) => shard::write_record(out_dir, study, s)?,
+        None => {
+            charts::write_case_table(&layout, &rows, out_dir)?;
+            if charts {
+                charts::write_charts(&layout, &rows, out_dir)?;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Run `f` on a pool of `threads` workers (None: rayon's global pool, all cores).

@@ -17,6 +17,7 @@ fn paper_and_multibody_models_both_run_and_agree() {
         stop_after_runs: None,
         progress: ProgressMode::Quiet,
         charts: false,
+        shard: None,
     };
     let r = sweep(&study, &tmp.path().join("out"), &options).unwrap();
     assert_eq!(

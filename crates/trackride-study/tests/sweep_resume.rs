@@ -14,6 +14,7 @@ fn options(threads: Option<usize>, stop: Option<usize>) -> SweepOptions {
         stop_after_runs: stop,
         progress: ProgressMode::Quiet,
         charts: false,
+        shard: None,
     }
 }
 

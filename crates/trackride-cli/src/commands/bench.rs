@@ -5,7 +5,6 @@
 //! compares the Table-2 RMS values with a tenfold tighter tolerance; `--curve` prints the
 //! accuracy-versus-cost table; `--sweep N` runs N cases on one and on all cores.
 
-use crate::loading::{self, DEFAULT_SCENARIO, Loaded};
 use crate::run_dir::OutputFile;
 use crate::timeseries::TimeseriesCsv;
 use anyhow::{Result, anyhow};
@@ -16,6 +15,7 @@ use std::time::Instant;
 use trackride_core::IntegratorChoice;
 use trackride_core::integrate::{AdaptiveMethod, AdaptiveParameters};
 use trackride_core::{Prepared, RunParameters, RunStats, Summary, SummaryBuilder, simulate};
+use trackride_frontend::loading::{self, DEFAULT_SCENARIO, Loaded};
 use trackride_scenario::{IntegratorSpec, SeriesLayout};
 use trackride_terrain::{Profile, TerrainProfiles};
 

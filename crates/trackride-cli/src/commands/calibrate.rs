@@ -3,9 +3,9 @@
 //! `<calibration>-<case>`, `<case>-vehicle.toml`) and the fit report (fit.txt, fit.json).
 
 use crate::files::write_atomic;
-use crate::loading::read_with_built_ins;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
+use trackride_frontend::loading::read_with_built_ins;
 use trackride_study::calibrate::{Calibration, fitted_files};
 use trackride_study::in_pool;
 

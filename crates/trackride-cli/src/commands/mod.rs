@@ -1,6 +1,7 @@
 pub mod bench;
 pub mod calibrate;
 pub mod comfort;
+pub mod merge;
 pub mod modes;
 pub mod paper;
 pub mod plot;

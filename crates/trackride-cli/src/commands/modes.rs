@@ -2,15 +2,12 @@
 //! labelled by dominant motion, and the transmissibility from terrain to the driver.
 
 use crate::files::{OutputDir, write_atomic};
-use crate::loading;
-use anyhow::{Result, anyhow};
-use serde_json::json;
+use anyhow::Result;
 use std::path::PathBuf;
-use trackride_core::units::M_S_PER_KMH;
-use trackride_linear::response::{
-    FrequencyResponse, TerrainInput, driver_response, log_frequencies,
-};
-use trackride_linear::{LinearisationParameters, ModalInertia, Mode, linearise, modal_analysis};
+use trackride_frontend::loading;
+use trackride_frontend::modes_document::{self, ModesAnalysis};
+use trackride_linear::Mode;
+use trackride_linear::response::FrequencyResponse;
 use trackride_plot::{Series, xy_chart};
 
 #[derive(clap::Args)]
@@ -61,43 +58,18 @@ fn peak(r: &FrequencyResponse) -> (f64, f64) {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    if !(a.speed_kmh.is_finite() && a.speed_kmh > 0.0) {
-        return Err(anyhow!(
-            "--speed-kmh: must be a positive number, got {}",
-            a.speed_kmh
-        ));
-    }
     let (_, vehicle) = loading::vehicle(&a.vehicle)?;
-    let prepared = loading::prepare(&a.vehicle, vehicle.clone())?;
-    let lp = LinearisationParameters::default();
-    let equations = trackride_scenario::Equations::build(a.model.kind(), &prepared)
-        .map_err(|e| anyhow!("{}: {e}", a.vehicle.display()))?;
-    let lin = linearise(equations.formulation(&prepared), &lp)
-        .map_err(|e| anyhow!("{}: {e}", a.vehicle.display()))?;
-    let w = ModalInertia::of_vehicle(&vehicle, &prepared.model.static_arm_angles());
-    let modes = modal_analysis(&lin, &w).map_err(|e| anyhow!("{}: {e}", a.vehicle.display()))?;
-    let speed = a.speed_kmh * M_S_PER_KMH;
-    let freqs = log_frequencies(0.1, 50.0, 160);
-    let all = driver_response(
-        &lin,
-        &TerrainInput::all_wheels(&prepared.path, speed),
-        &freqs,
-    )?;
-    let single = driver_response(&lin, &TerrainInput::Station(0), &freqs)?;
-    let report = json!({
-        "vehicle": a.vehicle.display().to_string(),
-        "model": a.model.kind(),
-        "jacobian_step": lin.step,
-        "jacobian_step_convergence": lin.step_convergence,
-        "modes": modes.damped,
-        "undamped_modes": modes.undamped,
-        "overdamped_decay_rates_1_s": modes.overdamped_decay_rates_1_s,
-        "transmissibility": {
-            "output": "driver vertical acceleration / (ω² × terrain height)",
-            "all_wheels": { "speed_kmh": a.speed_kmh, "tracks": "identical left and right, each wheel delayed by its distance behind the leading wheel", "response": all },
-            "station_L1": { "input": "terrain under station L1 only", "response": single },
-        },
-    });
+    let prepared = loading::prepare(&a.vehicle, vehicle)?;
+    let analysis = modes_document::analyse(&a.vehicle, &prepared, a.model.kind(), a.speed_kmh)?;
+    let report = analysis.document(&a.vehicle);
+    let ModesAnalysis {
+        lin,
+        modes,
+        all,
+        single,
+        formulation,
+        ..
+    } = &analysis;
     let text = serde_json::to_string_pretty(&report)?;
     if let Some(dir) = &a.out {
         let out = OutputDir::create(dir)?;
@@ -131,7 +103,7 @@ pub fn run(a: Args) -> Result<()> {
     println!(
         "Linear modes of {} about static equilibrium ({} equations)",
         a.vehicle.display(),
-        equations.formulation(&prepared).name()
+        formulation
     );
     println!(
         "(Jacobian by central differences, step {:.0e}; change against step {:.0e}: {:.1e} relative)",
@@ -153,8 +125,8 @@ pub fn run(a: Args) -> Result<()> {
             modes.overdamped_decay_rates_1_s
         );
     }
-    let (fa, ta) = peak(&all);
-    let (fs, ts) = peak(&single);
+    let (fa, ta) = peak(all);
+    let (fs, ts) = peak(single);
     println!(
         "Transmissibility peak: all wheels at {} km/h {ta:.2} at {fa:.2} Hz; station L1 only {ts:.3} at {fs:.2} Hz",
         a.speed_kmh

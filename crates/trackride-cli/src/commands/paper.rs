@@ -2,10 +2,10 @@
 //! and the calibrated ones: Table 2 beside the paper with ratios, the Table 2 checks, and the
 //! Figs. 3-8 analogues for each case.
 
-use crate::loading::read_with_built_ins;
 use anyhow::{Context, Result, anyhow};
 use serde_json::json;
 use std::path::PathBuf;
+use trackride_frontend::loading::read_with_built_ins;
 use trackride_study::paper::{self, CaseResult};
 use trackride_study::{BaseInputs, ParamPath, in_pool};
 

@@ -3,12 +3,12 @@
 //! as CSV, JSON and the two classic charts with every vehicle on the same axes.
 
 use crate::files::{OutputDir, write_atomic};
-use crate::loading;
 use anyhow::{Context, Result, anyhow};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use trackride_frontend::loading;
 use trackride_mobility::detrend::DEFAULT_BASE_LENGTH_M;
 use trackride_mobility::{
     AbsorbedPowerParameters, Course, FilterPhase, Limit, LimitSearch, LimitStatus, M_PER_IN,

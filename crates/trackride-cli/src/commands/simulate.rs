@@ -1,24 +1,18 @@
 //! `trackride simulate [SCENARIO]`: run, write `timeseries.csv` and `summary.json`, print the
 //! Table-2 style summary.
 
-use crate::attitude_peaks::AttitudePeaks;
 use crate::charts::{self, ChartChannels};
 use crate::json_output;
-use crate::loading::{self, DEFAULT_SCENARIO};
 use crate::progress::RunProgress;
 use crate::run_dir::RunDir;
-use crate::run_inputs;
 use crate::timeseries::TimeseriesCsv;
-use anyhow::{Result, anyhow};
-use serde_json::json;
+use anyhow::Result;
 use std::path::PathBuf;
-use std::time::Instant;
-use trackride_core::IntegratorChoice;
 use trackride_core::units::M_S_PER_KMH;
-use trackride_report::RideFacts;
-use trackride_scenario::spec::ranges;
-use trackride_scenario::{ModelKind, ScenarioRun, SeriesLayout};
-use trackride_terrain::spec::{EnvelopeKind, EnvelopeSpec};
+use trackride_frontend::loading::{self, DEFAULT_SCENARIO};
+use trackride_frontend::{Ready, RunOverrides, SummaryDocument};
+use trackride_scenario::{ModelKind, SeriesLayout};
+use trackride_terrain::spec::EnvelopeKind;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -61,24 +55,20 @@ pub struct Args {
 }
 
 impl Args {
-    /// The overriding flags as given, for `summary.json`.
-    fn overrides(&self) -> serde_json::Map<String, serde_json::Value> {
-        let mut m = serde_json::Map::new();
-        let mut put = |flag: &str, v: Option<String>| {
-            if let Some(v) = v {
-                m.insert(flag.into(), json!(v));
-            }
-        };
-        put(
-            "--terrain-file",
-            self.terrain_file.as_ref().map(|p| p.display().to_string()),
-        );
-        put("--envelope", self.envelope.map(|e| e.name().to_string()));
-        put("--duration", self.duration.map(|x| x.to_string()));
-        put("--speed-kmh", self.speed_kmh.map(|x| x.to_string()));
-        put("--seed", self.seed.map(|x| x.to_string()));
-        put("--model", self.model.map(|m| m.name().to_string()));
-        m
+    /// The overriding flags.
+    fn overrides(&self) -> RunOverrides {
+        RunOverrides {
+            terrain_file: self.terrain_file.clone(),
+            envelope: self.envelope.map(|e| match e {
+                EnvelopeArg::None => EnvelopeKind::None,
+                EnvelopeArg::MovingAverage => EnvelopeKind::MovingAverage,
+                EnvelopeArg::Disc => EnvelopeKind::Disc,
+            }),
+            duration_s: self.duration,
+            speed_kmh: self.speed_kmh,
+            seed: self.seed,
+            model: self.model.map(ModelArg::kind),
+        }
     }
 }
 
@@ -97,13 +87,6 @@ impl ModelArg {
             ModelArg::Multibody => ModelKind::Multibody,
         }
     }
-
-    fn name(self) -> &'static str {
-        match self {
-            ModelArg::Paper => "paper",
-            ModelArg::Multibody => "multibody",
-        }
-    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -113,91 +96,32 @@ enum EnvelopeArg {
     Disc,
 }
 
-impl EnvelopeArg {
-    fn name(self) -> &'static str {
-        match self {
-            EnvelopeArg::None => "none",
-            EnvelopeArg::MovingAverage => "moving-average",
-            EnvelopeArg::Disc => "disc",
-        }
-    }
-}
-
-/// An override within the range of the scenario key it replaces.
-fn in_range(flag: &str, range: trackride_terrain::Range, x: f64) -> Result<f64> {
-    trackride_scenario::spec::in_range(flag, range, x)
-        .map_err(|e| anyhow!("{}: {}", e.key, e.reason))
-}
-
 pub fn run(a: Args) -> Result<()> {
     let scenario_path = a
         .scenario
         .clone()
         .unwrap_or_else(|| PathBuf::from(DEFAULT_SCENARIO));
-    let mut l = loading::scenario(&scenario_path)?;
-    let sc = &mut l.scenario;
-    if let Some(d) = a.duration {
-        sc.duration_s = in_range("--duration", ranges::DURATION_S, d)?;
-    }
-    if let Some(v) = a.speed_kmh {
-        sc.speed_m_s = in_range("--speed-kmh", ranges::SPEED_KMH, v)? * M_S_PER_KMH;
-    }
-    if let Some(m) = a.model {
-        sc.model = m.kind();
-    }
-    if let Some(seed) = a.seed {
-        sc.terrain.seed = seed;
-    }
-    if let Some(kind) = a.envelope {
-        let kind = match kind {
-            EnvelopeArg::None => EnvelopeKind::None,
-            EnvelopeArg::MovingAverage => EnvelopeKind::MovingAverage,
-            EnvelopeArg::Disc => EnvelopeKind::Disc,
-        };
-        let spec = EnvelopeSpec {
-            kind: Some(kind),
-            radius_m: None,
-            pitch_m: None,
-            window_m: None,
-        };
-        sc.terrain.envelope = spec
-            .validate()
-            .map_err(|e| anyhow!("--envelope: {}", e.reason))?;
-    }
-    let name = if sc.name.is_empty() {
-        scenario_path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "run".into())
-    } else {
-        sc.name.clone()
-    };
+    let loaded = loading::scenario(&scenario_path)?;
+    let ready = Ready::load(
+        &scenario_path,
+        loaded,
+        &a.overrides(),
+        "the command line's settings",
+    )?;
+    let name = ready.name.clone();
     let out_path = a
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&name));
-    l.scenario.check_run().map_err(|e| {
-        anyhow!(
-            "{} (with the command line's settings): {e}",
-            scenario_path.display()
-        )
-    })?;
-    if let Some(file) = &a.terrain_file {
-        l.use_terrain_file(file)?;
-    }
-
-    let prepared = loading::prepare(&l.vehicle_path, l.vehicle.clone())?;
     // the comfort analysis' FFT plans, made on the idle second core while the terrain is
     // generated (planning costs about as much as the analysis)
-    let n = ScenarioRun::comfort_samples(&l.scenario, &prepared);
-    let fs_hz = l.scenario.output_rate_hz;
+    let n = ready.comfort_samples();
+    let fs_hz = ready.loaded.scenario.output_rate_hz;
     let planning = std::thread::Builder::new()
         .name("fft plans".into())
         .spawn(move || trackride_comfort::report::prepare(n, fs_hz));
-    let t_terrain = Instant::now();
-    let run = ScenarioRun::from_prepared(l.scenario.clone(), prepared, l.measured.as_ref())
-        .map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
-    let terrain_s = t_terrain.elapsed().as_secs_f64();
+    let sim = ready.build()?;
+    let (run, l) = (&sim.run, &sim.loaded);
     let sc = &run.scenario;
     let stats_from = run.statistics_from_s;
     let out = RunDir::create(&out_path)?;
@@ -205,87 +129,36 @@ pub fn run(a: Args) -> Result<()> {
         SeriesLayout::with_control(&run.prepared().vehicle, run.vehicle.controller.as_ref());
     let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series, a.units_row)?;
     let mut channels = ChartChannels::default();
-    let mut watch = (
-        AttitudePeaks::new(stats_from),
-        RunProgress::new(sc.duration_s),
-    );
-    let t_run = Instant::now();
+    let mut progress = RunProgress::new(sc.duration_s);
     let result = {
-        let mut observers = (&mut watch, (&mut csv, a.plots.then_some(&mut channels)));
-        run.integrate(&mut observers)
+        let mut observers = (&mut progress, (&mut csv, a.plots.then_some(&mut channels)));
+        sim.integrate(&mut observers)
     };
-    watch.1.finish();
-    let integrated = result.map_err(|e| anyhow!("{}: {e}", scenario_path.display()))?;
-    let run_s = t_run.elapsed().as_secs_f64();
-    let realtime_factor = sc.duration_s / run_s;
+    progress.finish();
+    let finished = result?;
     if let Ok(planning) = planning {
         let _ = planning.join(); // on failure the analysis plans for itself
     }
-    let t_post = Instant::now();
     // while the writer thread finishes timeseries.csv; a record too short for the comfort
     // analysis still gives the Table-2 summary
-    let output = integrated.assess();
-    let (summary, comfort, stats) = (output.summary, output.comfort, output.stats);
-    let post_s = t_post.elapsed().as_secs_f64();
+    let assessed = finished.assess();
     csv.commit()?;
-
+    let SummaryDocument {
+        value: report,
+        warnings,
+        control,
+    } = sim.document(&assessed)?;
+    let (summary, comfort, stats) = (
+        &assessed.output.summary,
+        &assessed.output.comfort,
+        &assessed.output.stats,
+    );
+    let (run_s, realtime_factor, terrain_s) = (
+        assessed.run_s,
+        sc.duration_s / assessed.run_s,
+        sim.terrain_s,
+    );
     let method = sc.integrator.name();
-    let step = match sc.integrator {
-        IntegratorChoice::Rk4 { step_s } => json!({ "step_s": step_s }),
-        IntegratorChoice::Adaptive { parameters: p, .. } => {
-            json!({ "rtol": p.rtol, "atol": p.atol, "max_step_s": p.max_step_s })
-        }
-    };
-    let mut report = serde_json::to_value(&summary)?;
-    let obj = report
-        .as_object_mut()
-        .expect("a struct serialises to an object");
-    obj.insert(
-        "scenario".into(),
-        json!(scenario_path.display().to_string()),
-    );
-    obj.insert(
-        "vehicle".into(),
-        json!(l.vehicle_path.display().to_string()),
-    );
-    obj.insert("speed_kmh".into(), json!(sc.speed_m_s / M_S_PER_KMH));
-    obj.insert("seed".into(), json!(sc.terrain.seed));
-    obj.insert("model".into(), json!(sc.model));
-    obj.insert("terrain".into(), l.terrain_description(&run.profiles));
-    obj.insert(
-        "inputs".into(),
-        run_inputs::describe(&l, &name, a.overrides()),
-    );
-    let control = trackride_scenario::control::ControlReport::of(&run.vehicle);
-    if let Some(c) = &control {
-        obj.insert("control".into(), serde_json::to_value(c)?);
-    }
-    obj.insert("realtime_factor".into(), json!(realtime_factor));
-    obj.insert("pitch_peak_rad".into(), json!(watch.0.pitch_rad));
-    obj.insert("roll_peak_rad".into(), json!(watch.0.roll_rad));
-    let warnings = trackride_report::ride_warnings(&RideFacts {
-        lift_off_shares: summary
-            .stations
-            .iter()
-            .map(|c| (c.station.clone(), c.lift_off_share))
-            .collect(),
-        pitch_peak_rad: watch.0.pitch_rad,
-        roll_peak_rad: watch.0.roll_rad,
-    });
-    obj.insert("warnings".into(), json!(warnings));
-    obj.insert(
-        "wall_time_s".into(),
-        json!({ "terrain": terrain_s, "integration": run_s, "comfort": post_s }),
-    );
-    match &comfort {
-        Ok(c) => obj.insert("comfort".into(), serde_json::to_value(c)?),
-        Err(e) => obj.insert("comfort_error".into(), json!(e)),
-    };
-    obj.insert(
-        "integrator".into(),
-        json!({ "method": method, "settings": step, "steps": stats.integrator.steps,
-                "rejected_steps": stats.integrator.rejected, "rhs_evaluations": stats.integrator.rhs_evaluations }),
-    );
     let text = json_output::pretty(&report, &out.shown("summary.json"))?;
     let charts = if a.plots {
         charts::write(out.path(), &name, &channels, sc.output_rate_hz, stats_from)?
@@ -307,7 +180,7 @@ pub fn run(a: Args) -> Result<()> {
         println!("{text}");
         return Ok(());
     }
-    let s = &summary;
+    let s = summary;
     println!(
         "{name}: {}, {:.1} km/h, {:.1} s simulated (statistics from {:.2} s, after the {} m fade-in)",
         if l.vehicle.name.is_empty() {

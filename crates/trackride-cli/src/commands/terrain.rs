@@ -3,10 +3,10 @@
 //! Everything is computed before `terrain.csv` is written, and the file reaches DIR only with
 //! the whole run (`run_dir`): a failure leaves no file behind.
 
-use crate::loading;
 use crate::run_dir::RunDir;
 use anyhow::{Result, anyhow};
 use std::path::PathBuf;
+use trackride_frontend::loading;
 use trackride_terrain::iso8608::{self, Iso8608Class};
 use trackride_terrain::{Profile, Roughness, Track};
 

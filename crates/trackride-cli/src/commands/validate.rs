@@ -3,10 +3,10 @@
 //! Fig. 2 analogue), Table-2 metrics and linear modes side by side, differences explained.
 
 use crate::files::{OutputDir, write_atomic};
-use crate::loading::{self, DEFAULT_SCENARIO};
 use anyhow::{Result, anyhow};
 use std::path::PathBuf;
 use trackride_core::RunParameters;
+use trackride_frontend::loading::{self, DEFAULT_SCENARIO};
 use trackride_plot::{Series, psd};
 use trackride_validate::compare::{ComparisonParameters, compare};
 
