@@ -394,6 +394,7 @@ mod tests {
         // a file of the user's in the run directory
         fs::write(out.join("notes.txt"), b"mine").unwrap();
 
+        // a run's own file that the next run does not write goes with the swap
         let second = RunDir::create(&out).unwrap();
         second.write("summary.json", b"{\"new\":1}").unwrap();
         assert_eq!(

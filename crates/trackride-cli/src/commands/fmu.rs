@@ -3,12 +3,12 @@
 //! library for this platform, and the scenario, vehicle, measured terrain and speed profile
 //! as its resources. The scenario is checked as `simulate` checks it (statics, terrain) first.
 
-use crate::loading;
 use anyhow::{Context, Result, anyhow};
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
 use trackride_cosim::package::built_library_name;
 use trackride_cosim::{Description, FmuContents, Resources, model_description, write_fmu};
+use trackride_frontend::loading;
 use trackride_scenario::ScenarioRun;
 
 /// The communication step the model description advises, s (docs/COSIM.md).
