@@ -152,7 +152,7 @@ def main():
     print(f"distance: FMU {distance:.3f} m")
 
     # bad input: the importer gets an error status and a message, and goes on
-    unzipped = tempfile.mkdtemp(dir=work)
+    unzipped = os.path.abspath(tempfile.mkdtemp(dir=work))
     with zipfile.ZipFile(fmu) as z:
         z.extractall(unzipped)
     res = os.path.join(unzipped, "resources")
