@@ -27,7 +27,7 @@ pub const MARKER: &str = ".trackride-run";
 fn is_run_output(name: &str) -> bool {
     matches!(
         name,
-        "timeseries.csv" | "summary.json" | "terrain.csv" | "report.html"
+        "timeseries.csv" | "timeseries.parquet" | "summary.json" | "terrain.csv" | "report.html"
     ) || name.ends_with(".png")
         || name.ends_with(".svg")
         || (name.starts_with('.') && name.contains(".tmp-"))

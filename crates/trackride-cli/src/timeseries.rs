@@ -1,19 +1,30 @@
-//! `timeseries.csv`: one row per output sample, streamed to disk as the run goes (memory
+//! A run's time series: one row per output sample, streamed to disk as the run goes (memory
 //! stays flat), into the run's temporary directory (`run_dir`), which only a successful run
-//! swaps in. Units: SI (m, rad, m/s², rad/s², N);
-//! gas pressures in bar gauge, as the column names say.
+//! swaps in. Units: SI (m, rad, m/s², rad/s², N); gas pressures in bar gauge, as the column
+//! names say (docs/OUTPUTS.md). Two formats (`simulate --format`):
 //!
-//! Time and distance are written as the shortest text that reads back to the same f64, so a
-//! row can be found by its exact time; every other column to 7 significant digits (`%.7g`,
-//! error at most 5e-7 of the value, 0.05 N on a 100 kN force: far below the 1e-3 tolerance of
-//! the integration and about single precision), which keeps the file half the size of full
-//! precision and formats about 5 times faster than the shortest round-trip text (`decimal`).
-//! The summary and the comfort analysis use the full values.
+//! - `timeseries.csv`: time and distance are written as the shortest text that reads back to
+//!   the same f64, so a row can be found by its exact time; every other column to 7
+//!   significant digits (`%.7g`, error at most 5e-7 of the value, 0.05 N on a 100 kN force:
+//!   far below the 1e-3 tolerance of the integration and about single precision), which keeps
+//!   the file half the size of full precision and formats about 5 times faster than the
+//!   shortest round-trip text (`decimal`).
+//! - `timeseries.parquet`: the same columns in the same order as Parquet DOUBLE columns, every
+//!   value the full f64 the summary and the comfort analysis use, uncompressed (PLAIN
+//!   encoding, no dictionary), in row groups of `PARQUET_ROW_GROUP_ROWS` rows; the units in the
+//!   file's key-value metadata under `trackride.units` (a JSON object, column name to unit).
 
 use crate::decimal;
 use crate::run_dir::OutputFile;
 use anyhow::{Context, Result, anyhow};
+use parquet::basic::{Repetition, Type as PhysicalType};
+use parquet::data_type::DoubleType;
+use parquet::file::metadata::KeyValue;
+use parquet::file::properties::{EnabledStatistics, WriterProperties};
+use parquet::file::writer::SerializedFileWriter;
+use parquet::schema::types::Type;
 use std::io::Write;
+use std::sync::Arc;
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 use trackride_core::{Observer, Sample};
@@ -25,6 +36,30 @@ const BATCH_ROWS: usize = 512;
 const BATCHES_IN_FLIGHT: usize = 4;
 /// Longest text of `t` or `distance` (ryu's f64 text, e.g. `-1.2345678901234567e-308`).
 const EXACT_LONGEST: usize = 24;
+/// Rows per Parquet row group: the writer holds one group (8 B per value: 2.6 MB for the
+/// paper tank's 80 columns), so memory stays bounded however long the run.
+pub const PARQUET_ROW_GROUP_ROWS: usize = 4096;
+/// The key of the units in a Parquet file's key-value metadata.
+pub const PARQUET_UNITS_KEY: &str = "trackride.units";
+
+/// How the time series is written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SeriesFormat {
+    /// `timeseries.csv`; with `units_row`, a second line gives each column's unit.
+    Csv { units_row: bool },
+    /// `timeseries.parquet`, units in the metadata.
+    Parquet,
+}
+
+impl SeriesFormat {
+    /// The file name in the run directory.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            SeriesFormat::Csv { .. } => "timeseries.csv",
+            SeriesFormat::Parquet => "timeseries.parquet",
+        }
+    }
+}
 
 /// Bytes a row of `columns` values may take as text, with its separators and the room
 /// `decimal::write_list` needs.
@@ -32,11 +67,11 @@ fn row_bytes(columns: usize) -> usize {
     2 * (EXACT_LONGEST + 1) + decimal::list_bytes(columns - 2)
 }
 
-/// Streams samples to a CSV file. The simulation thread only copies each sample's numbers into
-/// a batch; a writer thread formats them (module doc) and writes each batch as one block, so
+/// Streams samples to a time-series file. The simulation thread only copies each sample's
+/// numbers into a batch; a writer thread formats them (module doc) and writes them, so
 /// formatting runs beside the integration instead of after it. Batches are recycled: no
 /// allocation per row and memory bounded by `BATCHES_IN_FLIGHT`.
-pub struct TimeseriesCsv {
+pub struct Timeseries {
     layout: SeriesLayout,
     batch: Vec<f64>,
     full: Option<SyncSender<Vec<f64>>>,
@@ -44,27 +79,35 @@ pub struct TimeseriesCsv {
     writer: Option<JoinHandle<(OutputFile, std::io::Result<()>)>>,
 }
 
-impl TimeseriesCsv {
-    /// A file for the columns of `layout` (`SeriesLayout::with_control` of the run); with
-    /// `units_row`, a second line gives each column's unit (docs/OUTPUTS.md).
+impl Timeseries {
+    /// A file for the columns of `layout` (`SeriesLayout::with_control` of the run) in
+    /// `format`.
     pub fn create(
         mut file: OutputFile,
         layout: SeriesLayout,
-        units_row: bool,
-    ) -> Result<TimeseriesCsv> {
-        writeln!(file.writer(), "{}", layout.names().join(",")).map_err(|e| file.error(e))?;
-        if units_row {
-            let units = crate::column_units::units_row(layout.names()).join(",");
-            writeln!(file.writer(), "{units}").map_err(|e| file.error(e))?;
-        }
+        format: SeriesFormat,
+    ) -> Result<Timeseries> {
         let columns = layout.len();
         let (full, batches) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT);
         let (recycle, empty) = sync_channel::<Vec<f64>>(BATCHES_IN_FLIGHT + 2);
-        let writer = std::thread::Builder::new()
-            .name("timeseries.csv".into())
-            .spawn(move || write_batches(file, columns, batches, recycle))
-            .context("cannot start the timeseries writer thread")?;
-        Ok(TimeseriesCsv {
+        let spawn = std::thread::Builder::new().name(format.file_name().into());
+        let writer = match format {
+            SeriesFormat::Csv { units_row } => {
+                writeln!(file.writer(), "{}", layout.names().join(","))
+                    .map_err(|e| file.error(e))?;
+                if units_row {
+                    let units = crate::column_units::units_row(layout.names()).join(",");
+                    writeln!(file.writer(), "{units}").map_err(|e| file.error(e))?;
+                }
+                spawn.spawn(move || write_csv_batches(file, columns, batches, recycle))
+            }
+            SeriesFormat::Parquet => {
+                let names = layout.names().to_vec();
+                spawn.spawn(move || write_parquet_batches(file, &names, batches, recycle))
+            }
+        }
+        .context("cannot start the timeseries writer thread")?;
+        Ok(Timeseries {
             layout,
             batch: Vec::with_capacity(BATCH_ROWS * columns),
             full: Some(full),
@@ -103,7 +146,7 @@ impl TimeseriesCsv {
     }
 }
 
-impl Drop for TimeseriesCsv {
+impl Drop for Timeseries {
     /// Without a commit the writer stops (the run's temporary directory goes with the run).
     fn drop(&mut self) {
         self.full = None;
@@ -113,7 +156,7 @@ impl Drop for TimeseriesCsv {
     }
 }
 
-fn write_batches(
+fn write_csv_batches(
     mut file: OutputFile,
     columns: usize,
     batches: Receiver<Vec<f64>>,
@@ -132,6 +175,99 @@ fn write_batches(
         let _ = recycle.try_send(batch);
     }
     (file, written)
+}
+
+/// The Parquet schema of a time series: one required DOUBLE column per name, in order.
+fn parquet_schema(names: &[String]) -> parquet::errors::Result<Type> {
+    let fields = names
+        .iter()
+        .map(|n| {
+            Type::primitive_type_builder(n, PhysicalType::DOUBLE)
+                .with_repetition(Repetition::REQUIRED)
+                .build()
+                .map(Arc::new)
+        })
+        .collect::<parquet::errors::Result<Vec<_>>>()?;
+    Type::group_type_builder("trackride_timeseries")
+        .with_fields(fields)
+        .build()
+}
+
+/// The units of `names` as the JSON object stored under `PARQUET_UNITS_KEY`.
+fn parquet_units(names: &[String]) -> String {
+    let units = crate::column_units::units_row(names);
+    let map: serde_json::Map<String, serde_json::Value> = names
+        .iter()
+        .zip(units)
+        .map(|(n, u)| (n.clone(), serde_json::Value::from(u)))
+        .collect();
+    serde_json::Value::Object(map).to_string()
+}
+
+fn write_parquet_batches(
+    mut file: OutputFile,
+    names: &[String],
+    batches: Receiver<Vec<f64>>,
+    recycle: SyncSender<Vec<f64>>,
+) -> (OutputFile, std::io::Result<()>) {
+    let mut columns: Vec<Vec<f64>> = (0..names.len())
+        .map(|_| Vec::with_capacity(PARQUET_ROW_GROUP_ROWS))
+        .collect();
+    let written = (|| -> parquet::errors::Result<()> {
+        let props = WriterProperties::builder()
+            .set_dictionary_enabled(false)
+            .set_statistics_enabled(EnabledStatistics::Chunk)
+            .set_key_value_metadata(Some(vec![KeyValue::new(
+                PARQUET_UNITS_KEY.to_string(),
+                parquet_units(names),
+            )]))
+            .build();
+        let schema = Arc::new(parquet_schema(names)?);
+        let mut w = SerializedFileWriter::new(file.writer(), schema, Arc::new(props))?;
+        let mut failed = None;
+        for mut batch in batches {
+            if failed.is_none() {
+                for row in batch.chunks_exact(names.len()) {
+                    for (c, &x) in columns.iter_mut().zip(row) {
+                        c.push(x);
+                    }
+                    if columns[0].len() == PARQUET_ROW_GROUP_ROWS
+                        && let Err(e) = write_row_group(&mut w, &mut columns)
+                    {
+                        failed = Some(e);
+                        break;
+                    }
+                }
+            }
+            batch.clear();
+            let _ = recycle.try_send(batch);
+        }
+        if let Some(e) = failed {
+            return Err(e);
+        }
+        if !columns[0].is_empty() {
+            write_row_group(&mut w, &mut columns)?;
+        }
+        w.close().map(drop)
+    })();
+    (file, written.map_err(std::io::Error::other))
+}
+
+/// Write the rows held in `columns` as one row group and empty them.
+fn write_row_group<W: Write + Send>(
+    w: &mut SerializedFileWriter<W>,
+    columns: &mut [Vec<f64>],
+) -> parquet::errors::Result<()> {
+    let mut group = w.next_row_group()?;
+    for c in columns.iter_mut() {
+        let mut col = group
+            .next_column()?
+            .expect("the schema has a column for every value of a row");
+        col.typed::<DoubleType>().write_batch(c, None, None)?;
+        col.close()?;
+        c.clear();
+    }
+    group.close().map(drop)
 }
 
 /// Formats whole rows of `columns` values as CSV lines into `text` (grown if needed) and
@@ -162,7 +298,7 @@ fn format_rows(
     pos
 }
 
-impl Observer for TimeseriesCsv {
+impl Observer for Timeseries {
     fn observe(&mut self, s: &Sample<'_>) {
         self.layout.push_row(s, &mut self.batch);
         if self.batch.len() >= BATCH_ROWS * self.layout.len() {
@@ -183,6 +319,7 @@ mod tests {
     const DOF: usize = 17;
     const STATE: usize = 34;
     const COLUMNS: usize = 10 + 5 * STATIONS;
+    const CSV: SeriesFormat = SeriesFormat::Csv { units_row: false };
 
     fn paper_layout() -> SeriesLayout {
         let layout = SeriesLayout::new(&VehicleSpec::default().validate().unwrap());
@@ -197,7 +334,7 @@ mod tests {
         let path = run.join("t.csv");
         let layout = paper_layout();
         let mut csv =
-            TimeseriesCsv::create(run.create_file("t.csv").unwrap(), layout.clone(), false)
+            Timeseries::create(run.create_file("t.csv").unwrap(), layout.clone(), CSV)
                 .unwrap();
         let rows = BATCH_ROWS * 2 + 7;
         for i in 0..rows {
@@ -258,6 +395,111 @@ mod tests {
         }
     }
 
+    /// Rows of a run-like sample stream with values of every magnitude the columns hold.
+    fn observe_rows(w: &mut Timeseries, rows: usize) {
+        for i in 0..rows {
+            let x = i as f64;
+            let state: [f64; STATE] = std::array::from_fn(|j| (x + j as f64).sin() * 1e-2);
+            let acc: [f64; DOF] = std::array::from_fn(|j| (x * 0.37 + j as f64).cos() * 3.0);
+            let mut st = StationRecords::new(STATIONS);
+            for k in 0..STATIONS {
+                st.set(
+                    k,
+                    StationState {
+                        arm_angle_rad: 0.5 + 1e-3 * (x + k as f64).sin(),
+                        contact_force_n: if i % 7 == 0 { 0.0 } else { 5e4 + x / 3.0 },
+                        gas_gauge_pressure_pa: 8.5e6 + x * 1.1,
+                        damper_power_w: x * 1e-7 / 3.0,
+                        ..Default::default()
+                    },
+                );
+            }
+            let road = std::array::from_fn::<f64, STATIONS, _>(|k| -(x + k as f64) * 1e-5 / 7.0);
+            w.observe(&Sample {
+                t_s: x / 500.0,
+                distance_m: distance(x),
+                state: &state,
+                accelerations: &acc,
+                driver_acc_m_s2: 1.0 / (x + 3.0),
+                driver_disp_m: -x * 1e-4,
+                stations: &st,
+                road_m: &road,
+            });
+        }
+    }
+
+    /// timeseries.parquet holds the CSV's columns in its order, the units row as metadata,
+    /// one row group per `PARQUET_ROW_GROUP_ROWS` rows, and values that format to the CSV's
+    /// text byte for byte (t and distance equal to the CSV's exact values bit for bit).
+    #[test]
+    fn parquet_holds_the_csv_values_bit_for_bit() {
+        use parquet::file::reader::{FileReader, SerializedFileReader};
+        use parquet::record::RowAccessor;
+        let dir = tempfile::tempdir().unwrap();
+        let run = RunDir::create(&dir.path().join("run")).unwrap();
+        let layout = paper_layout();
+        let rows = 2 * PARQUET_ROW_GROUP_ROWS + 3;
+        for format in [CSV, SeriesFormat::Parquet] {
+            let file = run.create_file(format.file_name()).unwrap();
+            let mut w = Timeseries::create(file, layout.clone(), format).unwrap();
+            observe_rows(&mut w, rows);
+            w.commit().unwrap();
+        }
+        let reader =
+            SerializedFileReader::new(std::fs::File::open(run.join("timeseries.parquet")).unwrap())
+                .unwrap();
+        let meta = reader.metadata();
+        assert_eq!(meta.num_row_groups(), 3);
+        assert_eq!(meta.file_metadata().num_rows(), rows as i64);
+        let fields = meta.file_metadata().schema_descr().columns().to_vec();
+        let names: Vec<&str> = fields.iter().map(|c| c.name()).collect();
+        assert_eq!(names, layout.names());
+        let kv = meta.file_metadata().key_value_metadata().unwrap();
+        let units = kv.iter().find(|k| k.key == PARQUET_UNITS_KEY).unwrap();
+        let units: serde_json::Value =
+            serde_json::from_str(units.value.as_deref().unwrap()).unwrap();
+        for (name, unit) in layout
+            .names()
+            .iter()
+            .zip(crate::column_units::units_row(layout.names()))
+        {
+            assert_eq!(units[name], unit, "{name}");
+        }
+        let csv = std::fs::read_to_string(run.join("timeseries.csv")).unwrap();
+        let mut lines = csv.lines().skip(1);
+        let mut exact = ryu::Buffer::new();
+        let mut text = Vec::new();
+        let mut n = 0;
+        for row in reader.get_row_iter(None).unwrap() {
+            let row = row.unwrap();
+            let values: Vec<f64> = (0..COLUMNS).map(|c| row.get_double(c).unwrap()).collect();
+            let line = lines.next().unwrap();
+            let cells: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+            assert_eq!(values[0].to_bits(), cells[0].to_bits(), "t, row {n}");
+            assert_eq!(values[1].to_bits(), cells[1].to_bits(), "distance, row {n}");
+            let len = format_rows(&values, COLUMNS, &mut text, &mut exact);
+            assert_eq!(&text[..len], format!("{line}\n").as_bytes(), "row {n}");
+            n += 1;
+        }
+        assert_eq!(n, rows);
+        assert!(lines.next().is_none());
+    }
+
+    /// A full disk fails a Parquet file's commit with an error naming the file.
+    #[test]
+    fn a_parquet_write_error_names_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let run = RunDir::create(&dir.path().join("run")).unwrap();
+        let full = OutputFile::to_device(
+            std::path::Path::new("/dev/full"),
+            run.shown("timeseries.parquet"),
+        );
+        let mut w = Timeseries::create(full, paper_layout(), SeriesFormat::Parquet).unwrap();
+        observe_rows(&mut w, 3 * PARQUET_ROW_GROUP_ROWS);
+        let e = w.commit().unwrap_err().to_string();
+        assert!(e.contains("run/timeseries.parquet"), "{e}");
+    }
+
     /// A distance with all 17 digits in use, so that a rounded text would not read back.
     fn distance(x: f64) -> f64 {
         x * (1.0 + 1.0 / 3.0) + std::f64::consts::PI
@@ -272,7 +514,7 @@ mod tests {
             std::path::Path::new("/dev/full"),
             run.shown("timeseries.csv"),
         );
-        let mut csv = TimeseriesCsv::create(full, paper_layout(), false).unwrap();
+        let mut csv = Timeseries::create(full, paper_layout(), CSV).unwrap();
         csv.batch
             .extend(std::iter::repeat_n(1.0, BATCH_ROWS * 2 * COLUMNS));
         csv.send();
@@ -329,7 +571,7 @@ mod tests {
             let t0 = std::time::Instant::now();
             let run = RunDir::create(&dir.path().join(format!("{i}"))).unwrap();
             let file = run.create_file("timeseries.csv").unwrap();
-            let mut csv = TimeseriesCsv::create(file, layout.clone(), false).unwrap();
+            let mut csv = Timeseries::create(file, layout.clone(), CSV).unwrap();
             for batch in values.chunks(BATCH_ROWS * COLUMNS) {
                 csv.batch.extend_from_slice(batch);
                 csv.send();

@@ -7,7 +7,7 @@
 
 use crate::loading::{self, DEFAULT_SCENARIO, Loaded};
 use crate::run_dir::OutputFile;
-use crate::timeseries::TimeseriesCsv;
+use crate::timeseries::{SeriesFormat, Timeseries};
 use anyhow::{Result, anyhow};
 use serde_json::json;
 use std::path::PathBuf;
@@ -68,6 +68,9 @@ pub struct Args {
     #[arg(long)]
     json: bool,
 }
+
+/// The time series as `simulate` writes it by default.
+const CSV: SeriesFormat = SeriesFormat::Csv { units_row: false };
 
 fn positive(flag: &str, x: f64) -> Result<f64> {
     if x.is_finite() && x > 0.0 {
@@ -201,6 +204,7 @@ struct Timing {
     terrain_s: f64,
     integration_s: f64,
     csv_s: Option<f64>,
+    parquet_s: Option<f64>,
     post_s: f64,
     stats: Option<RunStats>,
     summary: Option<Summary>,
@@ -217,9 +221,10 @@ pub(crate) fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn time_variant(case: &Case, repeats: usize, naive: bool, with_csv: bool) -> Result<Timing> {
-    let (mut terrain, mut integ, mut csv, mut post) = (vec![], vec![], vec![], vec![]);
+    let (mut terrain, mut integ, mut post) = (vec![], vec![], vec![]);
+    let (mut csv, mut parquet) = (vec![], vec![]);
     let mut out = Timing::default();
-    let tmp = std::env::temp_dir().join(format!("trackride-bench-{}.csv", std::process::id()));
+    let tmp = std::env::temp_dir().join(format!("trackride-bench-{}", std::process::id()));
     for _ in 0..repeats {
         let t0 = Instant::now();
         let profiles = case.terrain(case.seed())?;
@@ -234,14 +239,16 @@ fn time_variant(case: &Case, repeats: usize, naive: bool, with_csv: bool) -> Res
         let _ = trackride_comfort::report::vertical_comfort(&acc, case.params.output_rate_hz);
         post.push(t0.elapsed().as_secs_f64());
         if with_csv {
-            let layout = SeriesLayout::new(&case.prepared.vehicle);
-            let mut w = TimeseriesCsv::create(OutputFile::create(&tmp)?, layout, false)?;
-            let t0 = Instant::now();
-            case.prepared
-                .run(&profiles.enveloped, &case.params, &mut w)
-                .map_err(|e| anyhow!("simulation failed {e}"))?;
-            w.commit()?;
-            csv.push(t0.elapsed().as_secs_f64());
+            for (format, times) in [(CSV, &mut csv), (SeriesFormat::Parquet, &mut parquet)] {
+                let layout = SeriesLayout::new(&case.prepared.vehicle);
+                let mut w = Timeseries::create(OutputFile::create(&tmp)?, layout, format)?;
+                let t0 = Instant::now();
+                case.prepared
+                    .run(&profiles.enveloped, &case.params, &mut w)
+                    .map_err(|e| anyhow!("simulation failed {e}"))?;
+                w.commit()?;
+                times.push(t0.elapsed().as_secs_f64());
+            }
         }
         out.stats = Some(stats);
         out.summary = Some(summary);
@@ -253,6 +260,7 @@ fn time_variant(case: &Case, repeats: usize, naive: bool, with_csv: bool) -> Res
     if with_csv {
         // the CSV pass integrates too: its writing cost is the difference
         out.csv_s = Some((median(csv) - out.integration_s).max(0.0));
+        out.parquet_s = Some((median(parquet) - out.integration_s).max(0.0));
     }
     Ok(out)
 }
@@ -290,7 +298,7 @@ fn memory(case: &Case, a: &Args) -> Result<()> {
     let (road, terrain_kib) = phase_peak(|| case.terrain(case.seed()))?;
     let (_, run_kib) = phase_peak(|| {
         let series = SeriesLayout::new(&case.prepared.vehicle);
-        let mut csv = TimeseriesCsv::create(OutputFile::create(&tmp)?, series, false)?;
+        let mut csv = Timeseries::create(OutputFile::create(&tmp)?, series, CSV)?;
         let layout = case.prepared.vehicle.layout;
         let mut b = SummaryBuilder::statistics_only(case.stats_from_s, g, layout);
         case.prepared
@@ -482,6 +490,7 @@ pub fn run(a: Args) -> Result<()> {
             "terrain_ms": t.terrain_s * 1e3,
             "integration_ms": t.integration_s * 1e3,
             "timeseries_csv_ms": t.csv_s.map(|s| s * 1e3),
+            "timeseries_parquet_ms": t.parquet_s.map(|s| s * 1e3),
             "post_processing_ms": t.post_s * 1e3,
             "wall_ms_per_simulated_s": t.integration_s * 1e3 / p.duration_s,
             "realtime_factor": p.duration_s / t.integration_s,
@@ -525,14 +534,14 @@ pub fn run(a: Args) -> Result<()> {
         a.repeats
     );
     println!();
-    println!("                                   product   naive baseline");
+    println!("                                       product   naive baseline");
     let row = |label: &str, f: &dyn Fn(&serde_json::Value) -> String| {
         let b = if report["naive_baseline"].is_object() {
             f(&report["naive_baseline"])
         } else {
             String::new()
         };
-        println!("  {label:<28} {:>10} {:>14}", f(&report["product"]), b);
+        println!("  {label:<32} {:>10} {:>14}", f(&report["product"]), b);
     };
     let num = |k: &'static str, prec: usize| {
         move |v: &serde_json::Value| {
@@ -544,6 +553,7 @@ pub fn run(a: Args) -> Result<()> {
     row("terrain generation, ms", &num("terrain_ms", 2));
     row("integration, ms", &num("integration_ms", 1));
     row("timeseries.csv writing, ms", &num("timeseries_csv_ms", 1));
+    row("timeseries.parquet writing, ms", &num("timeseries_parquet_ms", 1));
     row("post-processing, ms", &num("post_processing_ms", 2));
     row(
         "wall per simulated s, ms",

@@ -1,5 +1,5 @@
-//! `trackride simulate [SCENARIO]`: run, write `timeseries.csv` and `summary.json`, print the
-//! Table-2 style summary.
+//! `trackride simulate [SCENARIO]`: run, write `timeseries.csv` (or `timeseries.parquet`) and
+//! `summary.json`, print the Table-2 style summary.
 
 use crate::attitude_peaks::AttitudePeaks;
 use crate::charts::{self, ChartChannels};
@@ -8,7 +8,7 @@ use crate::loading::{self, DEFAULT_SCENARIO};
 use crate::progress::RunProgress;
 use crate::run_dir::RunDir;
 use crate::run_inputs;
-use crate::timeseries::TimeseriesCsv;
+use crate::timeseries::{SeriesFormat, Timeseries};
 use anyhow::{Result, anyhow};
 use serde_json::json;
 use std::path::PathBuf;
@@ -58,6 +58,16 @@ pub struct Args {
     /// Put a row of units under the header of timeseries.csv.
     #[arg(long)]
     units_row: bool,
+    /// File format of the time series: timeseries.csv, or timeseries.parquet (the same
+    /// columns as full f64 values, units in the file's metadata; docs/OUTPUTS.md).
+    #[arg(long, value_enum, default_value = "csv", value_name = "FORMAT")]
+    format: FormatArg,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum FormatArg {
+    Csv,
+    Parquet,
 }
 
 impl Args {
@@ -130,6 +140,22 @@ fn in_range(flag: &str, range: trackride_terrain::Range, x: f64) -> Result<f64> 
 }
 
 pub fn run(a: Args) -> Result<()> {
+    let format = match a.format {
+        FormatArg::Csv => SeriesFormat::Csv {
+            units_row: a.units_row,
+        },
+        FormatArg::Parquet if a.units_row => {
+            return Err(anyhow!(
+                "--units-row: a row of the CSV file; timeseries.parquet carries its units in its metadata"
+            ));
+        }
+        FormatArg::Parquet if a.report => {
+            return Err(anyhow!(
+                "--report: the report reads timeseries.csv; give it with --format csv"
+            ));
+        }
+        FormatArg::Parquet => SeriesFormat::Parquet,
+    };
     let scenario_path = a
         .scenario
         .clone()
@@ -203,7 +229,7 @@ pub fn run(a: Args) -> Result<()> {
     let out = RunDir::create(&out_path)?;
     let series =
         SeriesLayout::with_control(&run.prepared().vehicle, run.vehicle.controller.as_ref());
-    let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series, a.units_row)?;
+    let mut csv = Timeseries::create(out.create_file(format.file_name())?, series, format)?;
     let mut channels = ChartChannels::default();
     let mut watch = (
         AttitudePeaks::new(stats_from),
@@ -441,8 +467,9 @@ pub fn run(a: Args) -> Result<()> {
         terrain_s * 1e3
     );
     println!(
-        "  wrote {}/timeseries.csv, summary.json{}",
+        "  wrote {}/{}, summary.json{}",
         out_path.display(),
+        format.file_name(),
         if a.report {
             ", terrain.csv and report.html"
         } else {
