@@ -23,6 +23,7 @@ mod files;
 mod interrupt;
 mod json_output;
 mod loading;
+mod peer_case;
 mod progress;
 mod run_dir;
 mod run_files;

@@ -334,8 +334,7 @@ mod tests {
         let path = run.join("t.csv");
         let layout = paper_layout();
         let mut csv =
-            Timeseries::create(run.create_file("t.csv").unwrap(), layout.clone(), CSV)
-                .unwrap();
+            Timeseries::create(run.create_file("t.csv").unwrap(), layout.clone(), CSV).unwrap();
         let rows = BATCH_ROWS * 2 + 7;
         for i in 0..rows {
             let x = i as f64;

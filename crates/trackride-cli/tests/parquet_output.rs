@@ -21,7 +21,15 @@ fn parquet_run_matches_the_csv_run() {
     let dir = tmp.path();
     let run = |out: &str, format: &str| {
         let o = trackride(
-            &["simulate", "--duration", "4", "--out", out, "--format", format],
+            &[
+                "simulate",
+                "--duration",
+                "4",
+                "--out",
+                out,
+                "--format",
+                format,
+            ],
             dir,
         );
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -87,7 +95,16 @@ fn parquet_refuses_the_csv_only_options() {
     let tmp = tempfile::tempdir().unwrap();
     for (flag, names) in [("--units-row", "--units-row"), ("--report", "--report")] {
         let o = trackride(
-            &["simulate", "--duration", "4", "--format", "parquet", flag, "--out", "r"],
+            &[
+                "simulate",
+                "--duration",
+                "4",
+                "--format",
+                "parquet",
+                flag,
+                "--out",
+                "r",
+            ],
             tmp.path(),
         );
         assert_eq!(o.status.code(), Some(1));

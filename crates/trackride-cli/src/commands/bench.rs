@@ -3,7 +3,10 @@
 //! timeseries writing and post-processing, the median of several runs on one thread, and the
 //! same for the naive baseline (dense LU with allocation per evaluation). `--accuracy`
 //! compares the Table-2 RMS values with a tenfold tighter tolerance; `--curve` prints the
-//! accuracy-versus-cost table; `--sweep N` runs N cases on one and on all cores.
+//! accuracy-versus-cost table; `--sweep N` runs N cases on one and on all cores; `--peer`
+//! compares with the SciPy peer in `bench/peer` at equal accuracy (`peer`).
+
+mod peer;
 
 use crate::loading::{self, DEFAULT_SCENARIO, Loaded};
 use crate::run_dir::OutputFile;
@@ -64,9 +67,30 @@ pub struct Args {
     /// writer, the comfort analysis of the kept driver channel).
     #[arg(long, conflicts_with_all = ["sweep", "curve"])]
     memory: bool,
+    /// Compare with the SciPy peer (bench/peer) instead: each side at the loosest tolerance
+    /// that keeps the driver's acceleration within 0.5 % and 0.1 % (largest pointwise
+    /// difference over the RMS) of a converged reference, and the ratio of their times.
+    #[arg(long, conflicts_with_all = ["sweep", "curve", "memory"])]
+    peer: bool,
+    /// Python interpreter with numpy and SciPy for `--peer`.
+    #[arg(long, value_name = "PATH", default_value = "python3")]
+    python: PathBuf,
+    /// Directory of the peer's peer.py [default: bench/peer].
+    #[arg(long, value_name = "DIR")]
+    peer_dir: Option<PathBuf>,
+    /// The peer's solve_ivp method.
+    #[arg(long, value_enum, default_value = "rk45", value_name = "METHOD")]
+    peer_method: PeerMethod,
     /// Print JSON.
     #[arg(long)]
     json: bool,
+}
+
+/// The peer's `solve_ivp` methods.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum PeerMethod {
+    Rk45,
+    Dop853,
 }
 
 /// The time series as `simulate` writes it by default.
@@ -454,6 +478,18 @@ pub fn run(a: Args) -> Result<()> {
     if a.memory {
         return memory(&case, &a);
     }
+    if a.peer {
+        let setup = peer::PeerSetup {
+            python: a.python.clone(),
+            dir: a.peer_dir.clone(),
+            method: match a.peer_method {
+                PeerMethod::Rk45 => "RK45",
+                PeerMethod::Dop853 => "DOP853",
+            }
+            .to_string(),
+        };
+        return peer::compare(&case, &setup, a.repeats, a.json);
+    }
     let p = &case.params;
     let product = time_variant(&case, a.repeats, false, true)?;
     let baseline = if a.no_baseline {
@@ -553,7 +589,10 @@ pub fn run(a: Args) -> Result<()> {
     row("terrain generation, ms", &num("terrain_ms", 2));
     row("integration, ms", &num("integration_ms", 1));
     row("timeseries.csv writing, ms", &num("timeseries_csv_ms", 1));
-    row("timeseries.parquet writing, ms", &num("timeseries_parquet_ms", 1));
+    row(
+        "timeseries.parquet writing, ms",
+        &num("timeseries_parquet_ms", 1),
+    );
     row("post-processing, ms", &num("post_processing_ms", 2));
     row(
         "wall per simulated s, ms",
