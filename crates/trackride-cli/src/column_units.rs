@@ -14,6 +14,8 @@ const HULL: &[(&str, &str)] = &[
     ("roll_acc", "rad/s^2"),
     ("driver_acc", "m/s^2"),
     ("driver_disp", "m"),
+    ("speed", "m/s"),
+    ("longitudinal_acc", "m/s^2"),
 ];
 
 /// Per-station column prefixes, the unit suffix of their names, and the unit as written in
@@ -60,7 +62,7 @@ mod tests {
         let m113: VehicleSpec =
             toml::from_str(include_str!("../../../examples/m113-vehicle.toml")).unwrap();
         for spec in [VehicleSpec::default(), m113] {
-            let layout = SeriesLayout::new(&spec.validate().unwrap());
+            let layout = SeriesLayout::new(&spec.validate().unwrap()).with_speed(true);
             for c in layout.names() {
                 assert!(unit_of(c).is_some(), "no unit for {c}");
             }
@@ -72,7 +74,7 @@ mod tests {
         assert_eq!(unit_of("bar_torque_L3_n_m"), Some("N m"));
         assert_eq!(unit_of("road_L1_m"), Some("m"));
         assert_eq!(unit_of("gas_pressure__bar"), None);
-        assert_eq!(unit_of("speed"), None);
+        assert_eq!(unit_of("speed_kmh"), None);
         let row = units_row(&["t".to_string(), "pitch_acc".to_string()]);
         assert_eq!(row, ["s", "rad/s^2"]);
     }

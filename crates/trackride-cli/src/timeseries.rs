@@ -358,6 +358,8 @@ mod tests {
             csv.observe(&Sample {
                 t_s: x / 500.0,
                 distance_m: distance(x),
+                speed_m_s: 10.0,
+                longitudinal_acc_m_s2: 0.0,
                 state: &state,
                 accelerations: &acc,
                 driver_acc_m_s2: 1.0 / (x + 3.0),
@@ -423,6 +425,8 @@ mod tests {
                 driver_disp_m: -x * 1e-4,
                 stations: &st,
                 road_m: &road,
+                speed_m_s: 10.0 - x * 1e-4,
+                longitudinal_acc_m_s2: -0.5,
             });
         }
     }
