@@ -11,7 +11,7 @@
 //!   shortest round-trip text (`decimal`).
 //! - `timeseries.parquet`: the same columns in the same order as Parquet DOUBLE columns, every
 //!   value the full f64 the summary and the comfort analysis use, uncompressed (PLAIN
-//!   encoding, no dictionary), in row groups of `PARQUET_ROW_GROUP_ROWS` rows; the units in the
+//!   encoding, no dictionary, no statistics), in row groups of `PARQUET_ROW_GROUP_ROWS` rows; the units in the
 //!   file's key-value metadata under `trackride.units` (a JSON object, column name to unit).
 
 use crate::decimal;
@@ -216,7 +216,7 @@ fn write_parquet_batches(
     let written = (|| -> parquet::errors::Result<()> {
         let props = WriterProperties::builder()
             .set_dictionary_enabled(false)
-            .set_statistics_enabled(EnabledStatistics::Chunk)
+            .set_statistics_enabled(EnabledStatistics::None)
             .set_key_value_metadata(Some(vec![KeyValue::new(
                 PARQUET_UNITS_KEY.to_string(),
                 parquet_units(names),
@@ -528,8 +528,9 @@ mod tests {
         );
     }
 
-    /// The writer's own speed on 50,000 rows like those of a run, formatted and written to a
-    /// file: `cargo test --release -p trackride-cli writer_speed -- --ignored --nocapture`.
+    /// The writers' own speed on 50,000 rows like those of a run, formatted and written to a
+    /// file, CSV and Parquet: `cargo test --release -p trackride-cli writer_speed -- --ignored
+    /// --nocapture`.
     #[test]
     #[ignore = "a measurement, not a check"]
     fn writer_speed() {
@@ -567,32 +568,38 @@ mod tests {
             format_s.push(t0.elapsed().as_secs_f64());
         }
         let dir = tempfile::tempdir().unwrap();
-        let mut total_s = Vec::new();
-        for i in 0..7 {
-            // a new file each time: a rename over an existing file costs more than the
-            // writing on ext4, which starts the replaced file's writeback in the rename
-            let t0 = std::time::Instant::now();
-            let run = RunDir::create(&dir.path().join(format!("{i}"))).unwrap();
-            let file = run.create_file("timeseries.csv").unwrap();
-            let mut csv = Timeseries::create(file, layout.clone(), CSV).unwrap();
-            for batch in values.chunks(BATCH_ROWS * COLUMNS) {
-                csv.batch.extend_from_slice(batch);
-                csv.send();
-            }
-            csv.commit().unwrap();
-            run.commit().unwrap();
-            total_s.push(t0.elapsed().as_secs_f64());
-        }
         let median = crate::commands::bench::median;
         let n = (rows * COLUMNS) as f64;
-        let (f, t) = (median(format_s), median(total_s));
+        let f = median(format_s);
         println!(
-            "{rows} x {COLUMNS} values, {bytes} bytes: format {:.1} ms ({:.1} ns/number), \
-             format + write + commit {:.1} ms ({:.1} ns/number)",
+            "{rows} x {COLUMNS} values, {bytes} bytes of CSV: format {:.1} ms ({:.1} ns/number)",
             f * 1e3,
-            f / n * 1e9,
-            t * 1e3,
-            t / n * 1e9
+            f / n * 1e9
         );
+        for format in [CSV, SeriesFormat::Parquet] {
+            let mut total_s = Vec::new();
+            for i in 0..7 {
+                // a new file each time: a rename over an existing file costs more than the
+                // writing on ext4, which starts the replaced file's writeback in the rename
+                let t0 = std::time::Instant::now();
+                let run = RunDir::create(&dir.path().join(format!("{format:?}{i}"))).unwrap();
+                let file = run.create_file(format.file_name()).unwrap();
+                let mut w = Timeseries::create(file, layout.clone(), format).unwrap();
+                for batch in values.chunks(BATCH_ROWS * COLUMNS) {
+                    w.batch.extend_from_slice(batch);
+                    w.send();
+                }
+                w.commit().unwrap();
+                run.commit().unwrap();
+                total_s.push(t0.elapsed().as_secs_f64());
+            }
+            let t = median(total_s);
+            println!(
+                "{}: format + write + commit {:.1} ms ({:.1} ns/number)",
+                format.file_name(),
+                t * 1e3,
+                t / n * 1e9
+            );
+        }
     }
 }
