@@ -5,7 +5,7 @@
     python3 bench/peer/make_case.py --vehicle examples/paper-vehicle-a.toml \
         --static static.json --speed-kmh 35 --duration 12 --rate 500 --out case.json
 
-The mapping is the one `trackride bench --peer` is to make from the Rust statics (README.md):
+The mapping is the one `trackride bench --peer` makes from the Rust statics (README.md):
 per-station values in the vehicle file are one number, a list front to rear (both sides),
 or {left = [...], right = [...]}; degrees, bar and litres become rad, Pa and m^3.
 """
