@@ -227,9 +227,7 @@ pub fn compare(case: &Case, setup: &PeerSetup, repeats: usize, as_json: bool) ->
         }
     };
 
-    let pick = |rungs: &[Rung], m: Measure, target: f64| {
-        rungs.iter().position(|r| m(r) <= target)
-    };
+    let pick = |rungs: &[Rung], m: Measure, target: f64| rungs.iter().position(|r| m(r) <= target);
     let mut summary = Vec::new();
     for (measure, m) in MEASURES {
         for target in TARGETS {
