@@ -21,6 +21,7 @@ mod decimal;
 mod files;
 mod interrupt;
 mod json_output;
+mod peer_case;
 mod progress;
 mod run_dir;
 mod run_files;

@@ -1,12 +1,12 @@
-//! `trackride simulate [SCENARIO]`: run, write `timeseries.csv` and `summary.json`, print the
-//! Table-2 style summary.
+//! `trackride simulate [SCENARIO]`: run, write `timeseries.csv` (or `timeseries.parquet`) and
+//! `summary.json`, print the Table-2 style summary.
 
 use crate::charts::{self, ChartChannels, SpeedPitch};
 use crate::json_output;
 use crate::progress::RunProgress;
 use crate::run_dir::RunDir;
-use crate::timeseries::TimeseriesCsv;
-use anyhow::Result;
+use crate::timeseries::{SeriesFormat, Timeseries};
+use anyhow::{Result, anyhow};
 use std::path::PathBuf;
 use trackride_core::units::M_S_PER_KMH;
 use trackride_frontend::loading::{self, DEFAULT_SCENARIO};
@@ -52,6 +52,16 @@ pub struct Args {
     /// Put a row of units under the header of timeseries.csv.
     #[arg(long)]
     units_row: bool,
+    /// File format of the time series: timeseries.csv, or timeseries.parquet (the same
+    /// columns as full f64 values, units in the file's metadata; docs/OUTPUTS.md).
+    #[arg(long, value_enum, default_value = "csv", value_name = "FORMAT")]
+    format: FormatArg,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum FormatArg {
+    Csv,
+    Parquet,
 }
 
 impl Args {
@@ -97,6 +107,22 @@ enum EnvelopeArg {
 }
 
 pub fn run(a: Args) -> Result<()> {
+    let format = match a.format {
+        FormatArg::Csv => SeriesFormat::Csv {
+            units_row: a.units_row,
+        },
+        FormatArg::Parquet if a.units_row => {
+            return Err(anyhow!(
+                "--units-row: a row of the CSV file; timeseries.parquet carries its units in its metadata"
+            ));
+        }
+        FormatArg::Parquet if a.report => {
+            return Err(anyhow!(
+                "--report: the report reads timeseries.csv; give it with --format csv"
+            ));
+        }
+        FormatArg::Parquet => SeriesFormat::Parquet,
+    };
     let scenario_path = a
         .scenario
         .clone()
@@ -129,7 +155,7 @@ pub fn run(a: Args) -> Result<()> {
     let series =
         SeriesLayout::with_control(&run.prepared().vehicle, run.vehicle.controller.as_ref())
             .with_speed(varies);
-    let mut csv = TimeseriesCsv::create(out.create_file("timeseries.csv")?, series, a.units_row)?;
+    let mut csv = Timeseries::create(out.create_file(format.file_name())?, series, format)?;
     let mut channels = ChartChannels::default();
     let mut speed_pitch = SpeedPitch::default();
     let mut progress = RunProgress::new(sc.duration_s);
@@ -334,8 +360,9 @@ pub fn run(a: Args) -> Result<()> {
         terrain_s * 1e3
     );
     println!(
-        "  wrote {}/timeseries.csv, summary.json{}",
+        "  wrote {}/{}, summary.json{}",
         out_path.display(),
+        format.file_name(),
         if a.report {
             ", terrain.csv and report.html"
         } else {
