@@ -40,7 +40,7 @@ impl Input {
                 self.path.display(),
                 place.unwrap_or_default(),
                 message,
-                suggestion(&message)
+                trackride_study::key_suggestion::did_you_mean(&message)
             )
         })
     }
@@ -65,29 +65,6 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let line = before.matches('\n').count() + 1;
     let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
     (line, col)
-}
-
-/// "did you mean `x`?" for serde's "unknown field `a`, expected one of `b`, `c`" messages.
-fn suggestion(message: &str) -> String {
-    let Some(rest) = message
-        .strip_prefix("unknown field `")
-        .or_else(|| message.strip_prefix("unknown variant `"))
-    else {
-        return String::new();
-    };
-    let Some((got, expected)) = rest.split_once('`') else {
-        return String::new();
-    };
-    let best = expected
-        .split('`')
-        .skip(1)
-        .step_by(2)
-        .map(|cand| (strsim::jaro_winkler(got, cand), cand))
-        .max_by(|a, b| a.0.total_cmp(&b.0));
-    match best {
-        Some((score, cand)) if score > 0.75 => format!(" (did you mean `{cand}`?)"),
-        _ => String::new(),
-    }
 }
 
 /// Write `bytes` to `path` atomically.
@@ -191,13 +168,6 @@ impl Drop for OutputDir {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn suggests_the_nearest_key() {
-        let m = "unknown field `mas_kg`, expected one of `mass_kg`, `pitch_inertia_kg_m2`";
-        assert_eq!(suggestion(m), " (did you mean `mass_kg`?)");
-        assert_eq!(suggestion("unknown field `zzzz`, expected `mass_kg`"), "");
-    }
 
     #[test]
     fn line_and_column_are_one_based() {

@@ -65,6 +65,8 @@ enum Command {
     Plot(commands::plot::Args),
     /// Run a parametric study (parameters by their path in the scenario or vehicle file), resumable.
     Sweep(commands::sweep::Args),
+    /// Passive against control laws over speeds, road classes and seeds; optional tuning of a law's gains.
+    ControlStudy(commands::control_study::Args),
     /// The paper's Table 2 and Figs. 3-8 for both pressure cases, default and calibrated files.
     Paper(commands::paper::Args),
     /// Fit parameters within bounds to target metrics (least squares on log ratios, Nelder-Mead).
@@ -103,6 +105,7 @@ fn main() -> ExitCode {
         Command::Comfort(a) => commands::comfort::run(a),
         Command::Plot(a) => commands::plot::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::ControlStudy(a) => commands::control_study::run(a),
         Command::Paper(a) => commands::paper::run(a),
         Command::Calibrate(a) => commands::calibrate::run(a),
         Command::RideLimit(a) => commands::ride_limit::run(a),

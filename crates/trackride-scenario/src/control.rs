@@ -25,6 +25,18 @@ pub enum LawKind {
     Lqr,
 }
 
+impl LawKind {
+    /// The name a scenario file gives the law (`"on-off-skyhook"`).
+    pub fn name(self) -> &'static str {
+        law_name(self)
+    }
+
+    /// The `[control]` keys the law takes (the others are reported as `ignored_keys`).
+    pub fn keys(self) -> &'static [&'static str] {
+        keys_of(self)
+    }
+}
+
 /// Which stations carry the controlled element: `"all"` or a list of names (`["L1", "R1"]`).
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(untagged)]

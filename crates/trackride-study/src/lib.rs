@@ -1,5 +1,5 @@
 //! trackride-study: parametric studies over the trackride model: sweeps, the paper's Table 2,
-//! calibration.
+//! calibration, the control study.
 //!
 //! - [`Study`]: a study file (`examples/study-*.toml`) expanded into cases, every case's
 //!   scenario and vehicle materialised and validated before anything runs; parameters are
@@ -8,12 +8,17 @@
 //!   (`results.jsonl`, `results.csv`), resumable, independent of the thread count.
 //! - [`paper`]: the paper's Table 2 and the data of its Figs. 3-8.
 //! - [`calibrate`]: weighted least squares on log ratios by Nelder–Mead within bounds.
+//! - [`control_study`]: the passive vehicle against control laws (MODEL.md §10) over roads,
+//!   speeds and seeds, with tuning of a law's gains (docs/CONTROL.md).
+//! - [`key_suggestion`]: "did you mean" for mistyped keys and values.
 
 pub mod calibrate;
 pub mod charts;
+pub mod control_study;
 pub mod error;
 pub mod input_file;
 pub mod inputs;
+pub mod key_suggestion;
 pub mod layout;
 pub mod metrics;
 pub mod nelder_mead;

@@ -1,6 +1,7 @@
 pub mod bench;
 pub mod calibrate;
 pub mod comfort;
+pub mod control_study;
 pub mod modes;
 pub mod paper;
 pub mod plot;

@@ -252,7 +252,9 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             return Ok(Attempt::Rejected);
         }
         let regime = sys.regime();
-        if self.regime != Some(regime) && h > p.event_step_s {
+        // a step of event_step_s give or take rounding (a step to a controller's update time
+        // a hair longer than it) is accepted: rejecting it would retry the same step forever
+        if self.regime != Some(regime) && h > p.event_step_s * (1.0 + 1e-8) {
             return Ok(self.reject(p.event_step_s));
         }
         let [k2, k3, k4, k5, k6, k7] = &self.k;
