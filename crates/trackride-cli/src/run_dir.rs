@@ -135,6 +135,12 @@ impl RunDir {
 
     /// Swap the new outputs in, in one step, and remove the previous ones.
     pub fn commit(mut self) -> Result<()> {
+        // the marker names the run's own files, so that the next run replaces them and
+        // carries over only the files added after it
+        let own = own_files(&self.tmp)
+            .with_context(|| format!("cannot list the outputs in {}", self.tmp.display()))?;
+        fs::write(self.tmp.join(MARKER), marker_text(&own))
+            .with_context(|| format!("cannot write {}", self.tmp.join(MARKER).display()))?;
         let swapped = interrupt::while_holding(|pending| -> Result<Option<PathBuf>> {
             if !self.target.exists() {
                 fs::rename(&self.tmp, &self.target).with_context(|| {
@@ -285,18 +291,48 @@ fn check_replaceable(target: &Path) -> Result<()> {
 /// directory survive the swap. The previous directory is left as it was: if the run dies
 /// before the swap, nothing is lost.
 fn carry_over(from: &Path, to: &Path) -> std::io::Result<()> {
+    // the files the run that made `from` wrote (none listed in a marker without a list)
+    let marker = fs::read_to_string(from.join(MARKER)).unwrap_or_default();
+    let written: Vec<&str> = marker.lines().skip(1).collect();
     for entry in fs::read_dir(from)? {
         let entry = entry?;
         let name = entry.file_name();
         let text = name.to_string_lossy();
         let kind = entry.file_type()?;
         let dest = to.join(&name);
-        if text == MARKER || is_run_output(&text) || fs::symlink_metadata(&dest).is_ok() {
+        if text == MARKER
+            || is_run_output(&text)
+            || written.contains(&text.as_ref())
+            || fs::symlink_metadata(&dest).is_ok()
+        {
             continue;
         }
         copy_entry(&entry.path(), &dest, kind)?;
     }
     Ok(())
+}
+
+/// The names in a run's temporary directory, the marker left out, sorted.
+fn own_files(dir: &Path) -> std::io::Result<Vec<String>> {
+    let mut names = Vec::new();
+    for entry in fs::read_dir(dir)? {
+        let name = entry?.file_name().to_string_lossy().into_owned();
+        if name != MARKER {
+            names.push(name);
+        }
+    }
+    names.sort();
+    Ok(names)
+}
+
+/// The marker's text: its first line, then the run's own files one a line.
+fn marker_text(own: &[String]) -> String {
+    let mut text = String::from("trackride run outputs\n");
+    for name in own {
+        text.push_str(name);
+        text.push('\n');
+    }
+    text
 }
 
 /// A hard link of a file (a copy across file systems), a new symlink of a symlink, and a new
