@@ -65,6 +65,8 @@ enum Command {
     Sweep(commands::sweep::Args),
     /// Join the finished shards of a study (sweep --shard i/N) into the files of an unsharded sweep.
     Merge(commands::merge::Args),
+    /// Passive against control laws over speeds, road classes and seeds; optional tuning of a law's gains.
+    ControlStudy(commands::control_study::Args),
     /// The paper's Table 2 and Figs. 3-8 for both pressure cases, default and calibrated files.
     Paper(commands::paper::Args),
     /// Fit parameters within bounds to target metrics (least squares on log ratios, Nelder-Mead).
@@ -106,6 +108,7 @@ fn main() -> ExitCode {
         Command::Plot(a) => commands::plot::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Merge(a) => commands::merge::run(a),
+        Command::ControlStudy(a) => commands::control_study::run(a),
         Command::Paper(a) => commands::paper::run(a),
         Command::Calibrate(a) => commands::calibrate::run(a),
         Command::RideLimit(a) => commands::ride_limit::run(a),

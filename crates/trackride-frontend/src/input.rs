@@ -67,27 +67,7 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 }
 
 /// "did you mean `x`?" for serde's "unknown field `a`, expected one of `b`, `c`" messages.
-pub fn suggestion(message: &str) -> String {
-    let Some(rest) = message
-        .strip_prefix("unknown field `")
-        .or_else(|| message.strip_prefix("unknown variant `"))
-    else {
-        return String::new();
-    };
-    let Some((got, expected)) = rest.split_once('`') else {
-        return String::new();
-    };
-    let best = expected
-        .split('`')
-        .skip(1)
-        .step_by(2)
-        .map(|cand| (strsim::jaro_winkler(got, cand), cand))
-        .max_by(|a, b| a.0.total_cmp(&b.0));
-    match best {
-        Some((score, cand)) if score > 0.75 => format!(" (did you mean `{cand}`?)"),
-        _ => String::new(),
-    }
-}
+pub use trackride_study::key_suggestion::did_you_mean as suggestion;
 
 #[cfg(test)]
 mod tests {

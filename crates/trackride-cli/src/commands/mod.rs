@@ -1,6 +1,7 @@
 pub mod bench;
 pub mod calibrate;
 pub mod comfort;
+pub mod control_study;
 pub mod fmu;
 pub mod merge;
 pub mod modes;
