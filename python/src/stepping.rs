@@ -123,14 +123,11 @@ impl PySimulator {
         speed_m_s: f64,
         ground_m: Option<PyReadonlyArray1<'py, f64>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let ground: Option<Vec<f64>> = match &ground_m {
-            Some(a) => Some(
-                a.as_slice()
-                    .map(<[f64]>::to_vec)
-                    .unwrap_or_else(|_| a.as_array().iter().copied().collect()),
-            ),
-            None => None,
-        };
+        let ground: Option<Vec<f64>> = ground_m.as_ref().map(|a| {
+            a.as_slice()
+                .map(<[f64]>::to_vec)
+                .unwrap_or_else(|_| a.as_array().iter().copied().collect())
+        });
         let inner = &self.inner;
         let out = py.detach(move || -> Result<StepOutputs, StepError> {
             let mut sim = inner.lock().unwrap_or_else(|p| p.into_inner());
