@@ -123,10 +123,16 @@ pub struct StudySession {
 
 impl StudySession {
     fn store(&self) -> Result<&Store> {
-        self.store
-            .as_ref()
-            .ok_or_else(|| anyhow!("{}: the session is finished", self.out.display()))
+        self.store.as_ref().ok_or_else(|| released(&self.out))
     }
+}
+
+/// The error for a study whose results were already written and released.
+fn released(out: &Path) -> anyhow::Error {
+    anyhow!(
+        "{}: the study's results are already written and released",
+        out.display()
+    )
 }
 
 #[pymethods]
@@ -240,7 +246,7 @@ impl StudySession {
         let store = self
             .store
             .take()
-            .ok_or_else(|| to_py(anyhow!("{}: the session is finished", self.out.display())))?;
+            .ok_or_else(|| to_py(released(&self.out)))?;
         let (study, out) = (&self.study, &self.out);
         py.detach(|| -> Result<String> {
             trackride_study::sweep::finish(study, &store, out, charts, None)?;

@@ -6,7 +6,7 @@
 
 use crate::laws::{Demand, Law, StationLaw};
 use trackride_core::Prepared;
-use trackride_core::control::{Actuation, Controller, StationGeometry};
+use trackride_core::control::{Actuation, Controller, StationGeometry, StationVelocities};
 
 /// The limits and dynamics of the controlled elements.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -122,12 +122,20 @@ impl Controller for StationController {
         let a = &self.actuators;
         // a semi-active law's switch moves the coefficient only when the bounds leave it room
         let switching = !self.law.is_active() && a.c_min_n_s_per_m < a.c_max_n_s_per_m;
+        let reads = self.law.reads_velocities();
         let mut switches = 0u64;
         for (k, g) in self.geometry.iter().enumerate() {
             if !self.controlled[k] {
                 continue;
             }
-            let v = g.velocities(y, self.dof, k);
+            let v = if reads {
+                g.velocities(y, self.dof, k)
+            } else {
+                StationVelocities {
+                    hull_m_s: 0.0,
+                    wheel_m_s: 0.0,
+                }
+            };
             demand[k] = self.clipped(self.law.demand(k, y, &v));
             if switching {
                 switches |= (self.law.switch_state(&v) & 3) << (2 * k);

@@ -4,6 +4,7 @@
 //! and the station velocities it sees (`StationVelocities`). The laws themselves live in
 //! trackride-control.
 
+use crate::eom::sizes::MAX_LANES;
 use crate::vehicle::MAX_STATIONS;
 
 /// The commands of one instant, per station.
@@ -11,12 +12,12 @@ use crate::vehicle::MAX_STATIONS;
 pub struct Actuation {
     len: usize,
     /// Stations whose passive damper is replaced by a semi-active one.
-    pub(crate) semi_active: [bool; MAX_STATIONS],
+    pub(crate) semi_active: [bool; MAX_LANES],
     /// The semi-active damper's vertical-equivalent coefficient c_vert at the wheel, N s/m:
     /// arm torque c_vert (L sin γ)² ψ̇ (MODEL.md §10).
-    pub(crate) damping_n_s_per_m: [f64; MAX_STATIONS],
+    pub(crate) damping_n_s_per_m: [f64; MAX_LANES],
     /// Active force F_a, N, up on the hull and down on the wheel: arm torque -F_a L sin γ.
-    pub(crate) force_n: [f64; MAX_STATIONS],
+    pub(crate) force_n: [f64; MAX_LANES],
     any_semi_active: bool,
     any_force: bool,
     /// The controller's switching state (one bit per station and switch), for the
@@ -34,9 +35,9 @@ impl Actuation {
         );
         Actuation {
             len,
-            semi_active: [false; MAX_STATIONS],
-            damping_n_s_per_m: [0.0; MAX_STATIONS],
-            force_n: [0.0; MAX_STATIONS],
+            semi_active: [false; MAX_LANES],
+            damping_n_s_per_m: [0.0; MAX_LANES],
+            force_n: [0.0; MAX_LANES],
             any_semi_active: false,
             any_force: false,
             switches: 0,
@@ -104,10 +105,8 @@ pub struct StationGeometry {
 pub struct StationVelocities {
     /// v_s: the hull at the wheel, Ẋ - D θ̇ + b ϕ̇ + C ψ̇ θ.
     pub hull_m_s: f64,
-    /// v_w: the wheel centre, v_s + S ψ̇.
+    /// v_w: the wheel centre, v_s + S ψ̇ (S = L sin γ, the wheel's vertical lever).
     pub wheel_m_s: f64,
-    /// S = L sin γ, m: the wheel's vertical lever about its pivot.
-    pub lever_m: f64,
 }
 
 impl StationGeometry {
@@ -122,7 +121,6 @@ impl StationGeometry {
         StationVelocities {
             hull_m_s: hull,
             wheel_m_s: hull + s * psi_dot,
-            lever_m: s,
         }
     }
 }

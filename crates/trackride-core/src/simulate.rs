@@ -321,6 +321,18 @@ impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<
         }
     }
 
+    /// A sampling controller's update at `t`, and f(t, y) under its new demands in `dy`.
+    pub(crate) fn update(
+        &mut self,
+        t: f64,
+        y: &[f64; T],
+        dy: &mut [f64; T],
+    ) -> Result<(), SimulationError> {
+        self.update_controller(t, y);
+        self.rhs(t, y, dy)
+            .map_err(|e| self.error(IntegrationError::System(e)))
+    }
+
     /// Time of the controller's update `i`, s (computed as the output times are, so that an
     /// update and an output sample at the same instant have the same time).
     pub(crate) fn update_time_s(&self, i: u64) -> f64 {
@@ -596,9 +608,7 @@ fn drive<const N: usize, const D: usize, const S: usize, const T: usize>(
 ) -> Result<RunStats, SimulationError> {
     let (duration_s, rate_hz, integrator) = (p.duration_s, p.output_rate_hz, p.integrator);
     let mut dy = [0.0; T];
-    sys.update_controller(0.0, &y);
-    sys.rhs(0.0, &y, &mut dy)
-        .map_err(|e| sys.error(IntegrationError::System(e)))?;
+    sys.update(0.0, &y, &mut dy)?;
     observer.observe(&sys.sample(0.0, &y));
     let n_out = output_samples(duration_s, rate_hz) - 1;
     let integrator = match integrator {
@@ -688,9 +698,7 @@ fn march<I: Integrator<T>, const N: usize, const D: usize, const S: usize, const
                 observer.observe(&sys.sample(t1, y));
                 observed = true;
             }
-            sys.update_controller(t_update, y);
-            sys.rhs(t_update, y, dy)
-                .map_err(|e| sys.error(IntegrationError::System(e)))?;
+            sys.update(t_update, y, dy)?;
             extra_evaluations += 1;
             update += 1;
         }
@@ -835,9 +843,7 @@ fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T:
         if t_new == t_update {
             // the new demands act from this instant (a sample here, taken above, sees those
             // held until now, as it would through any lag of the controlled element)
-            sys.update_controller(t_new, &y);
-            sys.rhs(t_new, &y, &mut dy)
-                .map_err(|e| sys.error(IntegrationError::System(e)))?;
+            sys.update(t_new, &y, &mut dy)?;
             update_evaluations += 1;
             update += 1;
             t_update = sys.update_time_s(update);

@@ -378,9 +378,7 @@ impl<const N: usize, const D: usize, const S: usize, const T: usize> Engine
             None => Ground::Held,
         };
         let mut sys = driven!(self, ground);
-        sys.update_controller(0.0, &self.y);
-        sys.rhs(0.0, &self.y, &mut self.dy)
-            .map_err(|e| sys.error(IntegrationError::System(e)))?;
+        sys.update(0.0, &self.y, &mut self.dy)?;
         out.record(&sys.sample(0.0, &self.y));
         Ok(())
     }

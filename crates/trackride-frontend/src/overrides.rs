@@ -26,15 +26,6 @@ pub struct RunOverrides {
     pub model: Option<ModelKind>,
 }
 
-/// The name of an enveloping kind as the flag and the scenario file spell it.
-pub fn envelope_name(kind: EnvelopeKind) -> &'static str {
-    match kind {
-        EnvelopeKind::None => "none",
-        EnvelopeKind::MovingAverage => "moving-average",
-        EnvelopeKind::Disc => "disc",
-    }
-}
-
 /// The name of a model as the flag and the scenario file spell it.
 pub fn model_name(kind: ModelKind) -> &'static str {
     match kind {
@@ -63,10 +54,7 @@ impl RunOverrides {
             "--terrain-file",
             self.terrain_file.as_ref().map(|p| p.display().to_string()),
         );
-        put(
-            "--envelope",
-            self.envelope.map(|e| envelope_name(e).to_string()),
-        );
+        put("--envelope", self.envelope.map(|e| e.name().to_string()));
         put("--duration", self.duration_s.map(|x| x.to_string()));
         put("--speed-kmh", self.speed_kmh.map(|x| x.to_string()));
         put("--seed", self.seed.map(|x| x.to_string()));

@@ -8,7 +8,7 @@
 
 use std::f64::consts::PI;
 use trackride_core::Prepared;
-use trackride_core::vehicle::{DamperKind, PerStation, SpringKind, VehicleSpec};
+use trackride_core::vehicle::{DamperKind, PerStation, VehicleSpec};
 use trackride_linear::{LinearisationParameters, ModalInertia, linearise, modal_analysis};
 
 const N: usize = 5;
@@ -36,21 +36,14 @@ fn vehicle() -> VehicleSpec {
     s.stations.pad_stiffness_n_per_m = PerStation::uniform(K_PAD);
     s.stations.rebound_angle_deg = PerStation::uniform(60.0);
     s.stations.bump_angle_deg = PerStation::uniform(120.0);
-    s.suspension.kind = PerStation::uniform(SpringKind::TorsionBar);
     s.suspension.kinematics = None;
     s.suspension.lever_arm_m = None;
-    s.suspension.piston_area_m2 = None;
-    s.suspension.gas_volume_l = None;
-    s.suspension.charging_pressure_bar = None;
-    s.suspension.n_static = None;
-    s.suspension.n_ride = None;
-    s.suspension.atmospheric_pressure_bar = None;
     s.suspension.stop_stiffness_n_m_per_rad = PerStation::uniform(2.0e5);
-    s.suspension.bar_rate_n_m_per_rad = Some(PerStation::uniform(K_BAR));
     // the bar balances the static net wheel load (N - m g) L at 90°
     let net = (M + 2.0 * N as f64 * M_WHEEL) * G / (2.0 * N as f64) - M_WHEEL * G;
     let free = 90.0 - (net * ARM / K_BAR).to_degrees();
-    s.suspension.bar_free_angle_deg = Some(PerStation::uniform(free));
+    s.suspension
+        .set_torsion_bars(PerStation::uniform(K_BAR), PerStation::uniform(free));
     s.damper.kind = PerStation::uniform(DamperKind::Rotary);
     s.damper.coefficient_n_s_per_m = None;
     s.damper.coefficient_n_m_s_per_rad = Some(PerStation::uniform(0.0));

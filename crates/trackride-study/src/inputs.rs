@@ -48,13 +48,19 @@ impl Materialised {
             toml::to_string(&self.scenario_toml).unwrap_or_default(),
             toml::to_string(&self.vehicle_toml).unwrap_or_default()
         );
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        for b in text.bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-        format!("{h:016x}")
+        fnv1a_hex(&text)
     }
+}
+
+/// The 64-bit FNV-1a hash of `text` as 16 hex digits: a stable fingerprint of a file's
+/// contents, the same in every build and process.
+pub(crate) fn fnv1a_hex(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
 }
 
 fn parse_table(path: &Path, text: &str) -> Result<toml::Table, StudyError> {

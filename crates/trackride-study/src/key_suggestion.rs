@@ -13,10 +13,14 @@ pub fn did_you_mean(message: &str) -> String {
     let Some((got, expected)) = rest.split_once('`') else {
         return String::new();
     };
-    let best = expected
-        .split('`')
-        .skip(1)
-        .step_by(2)
+    nearest(got, expected.split('`').skip(1).step_by(2))
+}
+
+/// `" (did you mean `x`?)"` for the candidate nearest `got` (Jaro–Winkler similarity above
+/// 0.75), else `""`.
+pub fn nearest<'a>(got: &str, candidates: impl IntoIterator<Item = &'a str>) -> String {
+    let best = candidates
+        .into_iter()
         .map(|cand| (strsim::jaro_winkler(got, cand), cand))
         .max_by(|a, b| a.0.total_cmp(&b.0));
     match best {

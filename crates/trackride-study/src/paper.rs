@@ -83,16 +83,8 @@ impl CaseResult {
 /// One seed's metrics and, for the first seed, its traces, statistics start and comfort report.
 type SeedRun = (Vec<f64>, Option<(Traces, f64, Option<ComfortReport>)>);
 
-/// Run `inputs` over `seeds` in parallel; traces and the comfort report from the first seed.
-pub fn run_case(
-    name: &str,
-    inputs: &Materialised,
-    seeds: &[u64],
-) -> Result<CaseResult, StudyError> {
-    run_case_observed(name, inputs, seeds, &|| {})
-}
-
-/// As [`run_case`], calling `finished` as each seed's run ends (a progress display).
+/// Run `inputs` over `seeds` in parallel, calling `finished` as each seed's run ends (a
+/// progress display); traces and the comfort report from the first seed.
 pub fn run_case_observed(
     name: &str,
     inputs: &Materialised,

@@ -165,14 +165,7 @@ impl fmt::Display for ParamPath {
 
 /// " (did you mean `x`?)" for the candidate nearest `got`, when one is near.
 fn did_you_mean(got: &str, candidates: &[&String]) -> String {
-    let best = candidates
-        .iter()
-        .map(|c| (strsim::jaro_winkler(got, c), c))
-        .max_by(|a, b| a.0.total_cmp(&b.0));
-    match best {
-        Some((score, c)) if score > 0.75 => format!(" (did you mean `{c}`?)"),
-        _ => String::new(),
-    }
+    crate::key_suggestion::nearest(got, candidates.iter().map(|c| c.as_str()))
 }
 
 fn has(keys: &[String], key: &str) -> bool {

@@ -89,12 +89,7 @@ pub fn identity(study: &Study) -> String {
     for s in &study.seeds {
         text.push_str(&format!("{s},"));
     }
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    format!("{h:016x}")
+    crate::inputs::fnv1a_hex(&text)
 }
 
 /// The position of a row in the (case, seed) list of `layout`.

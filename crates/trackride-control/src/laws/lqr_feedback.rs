@@ -24,4 +24,7 @@ impl StationLaw for LqrFeedback {
     fn switch_state(&self, _v: &StationVelocities) -> u64 {
         0
     }
+    fn reads_velocities(&self) -> bool {
+        false
+    }
 }

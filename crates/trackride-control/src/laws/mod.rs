@@ -36,6 +36,11 @@ pub trait StationLaw {
     /// The law's switching state, 0..=3 (e.g. skyhook's v_s (v_s - v_w) > 0 as 1): the
     /// integrator shortens steps across its changes as across a contact.
     fn switch_state(&self, v: &StationVelocities) -> u64;
+    /// Whether `demand` reads the station's velocities (state feedback reads only y): the
+    /// controller skips computing them otherwise.
+    fn reads_velocities(&self) -> bool {
+        true
+    }
 }
 
 /// The laws (registration: one variant per module).
@@ -86,6 +91,9 @@ impl StationLaw for Law {
     fn switch_state(&self, v: &StationVelocities) -> u64 {
         self.inner().switch_state(v)
     }
+    fn reads_velocities(&self) -> bool {
+        self.inner().reads_velocities()
+    }
 }
 
 /// Skyhook's condition v_s (v_s - v_w) > 0: the hull moves away from the wheel in the
@@ -107,7 +115,6 @@ mod tests {
         StationVelocities {
             hull_m_s: hull,
             wheel_m_s: wheel,
-            lever_m: 0.5,
         }
     }
 

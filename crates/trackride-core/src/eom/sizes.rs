@@ -47,8 +47,9 @@ macro_rules! arm {
 pub(crate) use arm;
 pub(crate) use for_station_count;
 
-/// Most vector lanes of any build (24 stations).
-pub const MAX_LANES: usize = 24;
+/// Most vector lanes of any build: the most stations, in whole vectors of the widest build
+/// (8 lanes). Per-lane arrays the kernels read (e.g. `Actuation`'s) hold this many.
+pub const MAX_LANES: usize = crate::vehicle::MAX_STATIONS.next_multiple_of(8);
 
 #[cfg(test)]
 mod tests {

@@ -6,6 +6,11 @@
 
 use super::{IntegrationError, Integrator, IntegratorStats, OdeSystem, first_non_finite};
 
+/// Relative slack of a step that lands on a requested time: a step up to this much longer
+/// than proposed takes the remainder whole, and an event step of `event_step_s` so
+/// lengthened still counts as one (rejecting it would retry the same step forever).
+const LANDING_SLACK: f64 = 1e-8;
+
 /// The coefficients of a 7-stage FSAL 5(4) pair: nodes `C`, the lower triangle `A` of rows
 /// 2-6, the fifth-order weights `B` (row 7 of A: the state at the step end, where stage 7 is
 /// evaluated, so B7 = 0) and `E` = bhat - b, the embedded error estimate. Associated consts so
@@ -252,9 +257,9 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             return Ok(Attempt::Rejected);
         }
         let regime = sys.regime();
-        // a step of event_step_s give or take rounding (a step to a controller's update time
-        // a hair longer than it) is accepted: rejecting it would retry the same step forever
-        if self.regime != Some(regime) && h > p.event_step_s * (1.0 + 1e-8) {
+        // a step of event_step_s lengthened to land on a requested time (LANDING_SLACK) is
+        // an event step
+        if self.regime != Some(regime) && h > p.event_step_s * (1.0 + LANDING_SLACK) {
             return Ok(self.reject(p.event_step_s));
         }
         let [k2, k3, k4, k5, k6, k7] = &self.k;
@@ -314,7 +319,7 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             let proposed = self.h.min(p.max_step_s);
             // the last step takes the rest; the one before it shares the rest with it rather
             // than leaving a sliver
-            let (h, t_new) = if remaining <= proposed * (1.0 + 1e-8) {
+            let (h, t_new) = if remaining <= proposed * (1.0 + LANDING_SLACK) {
                 (remaining, t_stop)
             } else if remaining < 2.0 * proposed {
                 (0.5 * remaining, t + 0.5 * remaining)
@@ -365,7 +370,9 @@ impl<P: Pair, const N: usize> Integrator<N> for Adaptive<P, N> {
             // fill the rest of the output interval with equal steps no longer than proposed,
             // rather than a full step and a sliver
             let proposed = self.h.min(p.max_step_s);
-            let pieces = (remaining / proposed * (1.0 - 1e-8)).ceil().max(1.0);
+            let pieces = (remaining / proposed * (1.0 - LANDING_SLACK))
+                .ceil()
+                .max(1.0);
             let last = pieces == 1.0;
             let h = if last { remaining } else { remaining / pieces };
             if h < p.min_step_s && !last {

@@ -146,6 +146,27 @@ pub struct SuspensionSpec {
     pub bar_free_angle_deg: Option<PerStation<f64>>,
 }
 
+impl SuspensionSpec {
+    /// Every station on a torsion bar of `rate_n_m_per_rad`, free at `free_angle_deg`, and the
+    /// hydro-gas unit's keys removed (MODEL.md §9). `kinematics` and `lever_arm_m` stay: they
+    /// also serve piston dampers.
+    pub fn set_torsion_bars(
+        &mut self,
+        rate_n_m_per_rad: PerStation<f64>,
+        free_angle_deg: PerStation<f64>,
+    ) {
+        self.kind = PerStation::uniform(SpringKind::TorsionBar);
+        self.piston_area_m2 = None;
+        self.gas_volume_l = None;
+        self.charging_pressure_bar = None;
+        self.n_static = None;
+        self.n_ride = None;
+        self.atmospheric_pressure_bar = None;
+        self.bar_rate_n_m_per_rad = Some(rate_n_m_per_rad);
+        self.bar_free_angle_deg = Some(free_angle_deg);
+    }
+}
+
 /// Dampers (MODEL.md §9): a coefficient for both directions of the arm's motion, or separate
 /// bump and rebound coefficients; 0 is no damper at that station.
 #[derive(Clone, Debug, Deserialize, Serialize)]

@@ -529,17 +529,10 @@ mod tests {
         s.stations.pivot_below_cg_m = PerStation::uniform(0.4);
         s.stations.rebound_angle_deg = PerStation::uniform(40.0);
         s.stations.bump_angle_deg = PerStation::uniform(100.0);
-        s.suspension.kind = PerStation::uniform(SpringKind::TorsionBar);
         s.suspension.kinematics = None;
         s.suspension.lever_arm_m = None;
-        s.suspension.piston_area_m2 = None;
-        s.suspension.gas_volume_l = None;
-        s.suspension.charging_pressure_bar = None;
-        s.suspension.n_static = None;
-        s.suspension.n_ride = None;
-        s.suspension.atmospheric_pressure_bar = None;
-        s.suspension.bar_rate_n_m_per_rad = Some(PerStation::uniform(2.0e5));
-        s.suspension.bar_free_angle_deg = Some(PerStation::uniform(20.0));
+        s.suspension
+            .set_torsion_bars(PerStation::uniform(2.0e5), PerStation::uniform(20.0));
         s.damper.kind = PerStation::uniform(DamperKind::Rotary);
         s.damper.coefficient_n_s_per_m = None;
         s.damper.bump_coefficient_n_m_s_per_rad = Some(PerStation::uniform(3000.0));

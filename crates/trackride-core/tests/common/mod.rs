@@ -104,7 +104,7 @@ pub fn rms_values(s: &Summary) -> [(&'static str, f64); 4] {
 /// (front to rear), rotary dampers, the CG on the centre line: left/right symmetric. The bars'
 /// free angle puts the static arm angles near 65°.
 pub fn torsion_bar_vehicle(n: usize) -> VehicleSpec {
-    use trackride_core::vehicle::{DamperKind, PerStation, SpringKind};
+    use trackride_core::vehicle::{DamperKind, PerStation};
     let mut s = VehicleSpec::default();
     let length = 0.8 * (n - 1) as f64;
     let pivots: Vec<f64> = (0..n).map(|i| 0.5 + length - 0.8 * i as f64).collect();
@@ -122,18 +122,11 @@ pub fn torsion_bar_vehicle(n: usize) -> VehicleSpec {
     s.stations.pad_stiffness_n_per_m = PerStation::uniform(2.0e6);
     s.stations.rebound_angle_deg = PerStation::uniform(45.0);
     s.stations.bump_angle_deg = PerStation::uniform(95.0);
-    s.suspension.kind = PerStation::uniform(SpringKind::TorsionBar);
     s.suspension.kinematics = None;
     s.suspension.lever_arm_m = None;
-    s.suspension.piston_area_m2 = None;
-    s.suspension.gas_volume_l = None;
-    s.suspension.charging_pressure_bar = None;
-    s.suspension.n_static = None;
-    s.suspension.n_ride = None;
-    s.suspension.atmospheric_pressure_bar = None;
     s.suspension.stop_stiffness_n_m_per_rad = PerStation::uniform(2.0e5);
-    s.suspension.bar_rate_n_m_per_rad = Some(PerStation::uniform(6.0e4));
-    s.suspension.bar_free_angle_deg = Some(PerStation::uniform(50.0));
+    s.suspension
+        .set_torsion_bars(PerStation::uniform(6.0e4), PerStation::uniform(50.0));
     s.damper.kind = PerStation::uniform(DamperKind::Rotary);
     s.damper.coefficient_n_s_per_m = None;
     s.damper.coefficient_n_m_s_per_rad = Some(PerStation::uniform(1500.0));

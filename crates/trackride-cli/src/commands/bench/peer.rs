@@ -246,7 +246,7 @@ pub fn compare(case: &Case, setup: &PeerSetup, repeats: usize, as_json: bool) ->
             "scenario": case.name, "duration_s": p.duration_s, "output_rate_hz": p.output_rate_hz,
             "error": "pointwise difference of the driver acceleration from the reference over the statistics window (RMS and largest), over the RMS of the reference",
             "reference": describe(&reference_integrator), "reference_error_vs_tenfold_tighter": reference_error,
-            "trackride": { "method": base_method_name(base_method), "rungs": ours.iter().map(Rung::json).collect::<Vec<_>>() },
+            "trackride": { "method": base_method.name(), "rungs": ours.iter().map(Rung::json).collect::<Vec<_>>() },
             "peer": match &peer {
                 Ok((versions, r)) => json!({ "method": setup.method, "versions": versions, "rungs": r.iter().map(Rung::json).collect::<Vec<_>>() }),
                 Err(why) => json!({ "not_run": why }),
@@ -295,10 +295,7 @@ pub fn compare(case: &Case, setup: &PeerSetup, repeats: usize, as_json: bool) ->
         }
     };
     table(
-        &format!(
-            "trackride {} (median of {repeats})",
-            base_method_name(base_method)
-        ),
+        &format!("trackride {} (median of {repeats})", base_method.name()),
         &ours,
     );
     match &peer {
@@ -330,13 +327,6 @@ pub fn compare(case: &Case, setup: &PeerSetup, repeats: usize, as_json: bool) ->
         );
     }
     Ok(())
-}
-
-fn base_method_name(m: AdaptiveMethod) -> &'static str {
-    match m {
-        AdaptiveMethod::Dopri5 => "dopri5",
-        AdaptiveMethod::Tsit5 => "tsit5",
-    }
 }
 
 /// The peer's ladder: loosest first, until the tighter target is met.
