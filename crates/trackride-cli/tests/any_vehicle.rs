@@ -5,33 +5,11 @@
 //! `calibrate`, `ride-limit` and `bench`, with outputs sized to the vehicle; and a vehicle
 //! with no equilibrium inside its travel fails with the station, the key to change and the file.
 
+mod common;
+
+use common::{examples, ok, trackride};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
-
-fn trackride(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
-
-fn ok(o: &Output) -> String {
-    let (out, err) = (
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr),
-    );
-    assert!(o.status.success(), "failed: {err}\n{out}");
-    out.into_owned()
-}
 
 /// A short copy of a shipped case (`duration_s` s) in `dir`, its vehicle named absolutely.
 fn short_case(dir: &Path, case: &str, duration_s: f64) -> PathBuf {

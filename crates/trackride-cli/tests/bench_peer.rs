@@ -2,12 +2,15 @@
 //! was not run and why, and still gives trackride's ladder of tolerances against the
 //! converged reference, ending at the first tolerance within 0.1 % pointwise.
 
-use std::process::Command;
+mod common;
+
+use common::{ok, trackride};
 
 #[test]
 fn without_scipy_the_peer_is_named_as_not_run() {
-    let o = Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args([
+    let tmp = tempfile::tempdir().unwrap();
+    let o = ok(&trackride(
+        &[
             "bench",
             "--peer",
             "--duration",
@@ -17,11 +20,10 @@ fn without_scipy_the_peer_is_named_as_not_run() {
             "--python",
             "/nonexistent/python3",
             "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        ],
+        tmp.path(),
+    ));
+    let v: serde_json::Value = serde_json::from_str(&o).unwrap();
     let why = v["peer"]["not_run"].as_str().unwrap();
     assert!(why.contains("/nonexistent/python3"), "{why}");
     let rungs = v["trackride"]["rungs"].as_array().unwrap();

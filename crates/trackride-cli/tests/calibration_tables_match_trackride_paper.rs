@@ -2,12 +2,10 @@
 //! its Table 2 (every cell, seeds 1-4), the number of Table 2 checks passed, and the driver
 //! RMS at which each case's spectrum would meet the paper's FDP time.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn repo() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
+use common::repo;
+use std::process::Command;
 
 /// Cells of the printed table row: label, then mean ± s.d., paper, ratio for A and for B.
 fn printed_cells(line: &str) -> (String, Vec<String>) {

@@ -2,51 +2,10 @@
 //! documented outputs, and bad input fails with a message naming the file, the key and the
 //! reason, a non-zero exit, no panic and no partial output.
 
+mod common;
+
+use common::{examples, fails_with, scenario, stderr, trackride};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
-
-fn trackride(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// A failing run: non-zero exit, no panic, and every expected fragment in the message.
-fn fails_with(o: &Output, fragments: &[&str]) {
-    let e = stderr(o);
-    assert!(
-        !o.status.success(),
-        "expected failure, got success; stderr: {e}"
-    );
-    assert!(!e.contains("panicked"), "panic: {e}");
-    for f in fragments {
-        assert!(e.contains(f), "message lacks `{f}`: {e}");
-    }
-}
-
-/// A scenario in `dir` driving the paper's vehicle A (or `vehicle`) with extra TOML.
-fn scenario(dir: &Path, vehicle: &Path, extra: &str) -> PathBuf {
-    let p = dir.join("s.toml");
-    std::fs::write(
-        &p,
-        format!("vehicle = {:?}\n{extra}", vehicle.to_str().unwrap()),
-    )
-    .unwrap();
-    p
-}
 
 fn vehicle_with(dir: &Path, from: &str, to: &str) -> PathBuf {
     let text = std::fs::read_to_string(examples().join("paper-vehicle-a.toml")).unwrap();

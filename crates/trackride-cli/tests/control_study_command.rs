@@ -2,23 +2,10 @@
 //! output directory in one piece and prints the table; a bad study file fails with exit
 //! status 1, a message naming the file, the key and the reason, no panic and no output.
 
+mod common;
+
+use common::{examples, trackride};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
-
-fn trackride(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
 
 fn study(dir: &Path, laws: &str) -> PathBuf {
     let path = dir.join("study.toml");

@@ -15,17 +15,13 @@
 //! cases each time the seed changes:
 //! `PROPTEST_CASES=20000 PROPTEST_RNG_SEED=2 cargo test --release -p trackride-cli --test fuzz_inputs`.
 
+mod common;
+
+use common::{examples, trackride};
 use proptest::prelude::*;
 use proptest::sample::Index;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
+use std::path::Path;
+use std::process::Output;
 
 fn example(name: &str) -> String {
     std::fs::read_to_string(examples().join(name)).unwrap()
@@ -535,11 +531,7 @@ proptest! {
     ) {
         let c = case(target, &m);
         for (cmd, outputs) in &c.commands {
-            let out = Command::new(env!("CARGO_BIN_EXE_trackride"))
-                .args(cmd)
-                .current_dir(c.dir.path())
-                .output()
-                .unwrap();
+            let out = trackride(cmd, c.dir.path());
             if let Err(why) = judge(&out, outputs, c.dir.path(), cmd) {
                 prop_assert!(false, "{target:?} {m:?}: {why}");
             }
@@ -562,11 +554,7 @@ fn the_unmutated_fixtures_run() {
     ] {
         let c = case(target, &Mutation::Nothing);
         for (cmd, outputs) in &c.commands {
-            let out = Command::new(env!("CARGO_BIN_EXE_trackride"))
-                .args(cmd)
-                .current_dir(c.dir.path())
-                .output()
-                .unwrap();
+            let out = trackride(cmd, c.dir.path());
             assert_eq!(
                 out.status.code(),
                 Some(0),

@@ -5,52 +5,25 @@
 //! reaches an output, and a measured profile is used at its own resolution. Each failure
 //! exits 1, names the file, and leaves no output behind.
 
+mod common;
+
+use common::{examples, scenario, stderr, trackride};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
-
-fn trackride(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use std::process::Output;
 
 /// Exit 1, no panic, every fragment in the message.
 fn fails_with(o: &Output, fragments: &[&str]) {
-    let e = stderr(o);
-    assert_eq!(o.status.code(), Some(1), "expected exit 1: {e}");
-    assert!(!e.contains("panicked"), "panic: {e}");
-    for f in fragments {
-        assert!(e.contains(f), "message lacks `{f}`: {e}");
-    }
+    assert_eq!(o.status.code(), Some(1), "expected exit 1: {}", stderr(o));
+    common::fails_with(o, fragments);
 }
 
 /// `s.toml` in `dir`: the paper's vehicle A and `body`.
-fn scenario(dir: &Path, body: &str) -> PathBuf {
-    let p = dir.join("s.toml");
-    let vehicle = examples().join("paper-vehicle-a.toml");
-    std::fs::write(
-        &p,
-        format!("vehicle = {:?}\n{body}", vehicle.to_str().unwrap()),
-    )
-    .unwrap();
-    p
+fn paper_scenario(dir: &Path, body: &str) -> PathBuf {
+    scenario(dir, &examples().join("paper-vehicle-a.toml"), body)
 }
 
 fn simulate(dir: &Path, body: &str) -> Output {
-    let s = scenario(dir, body);
+    let s = paper_scenario(dir, body);
     trackride(&["simulate", s.to_str().unwrap(), "--out", "run"], dir)
 }
 
@@ -133,7 +106,7 @@ fn work_beyond_the_limits_fails_with_the_limit_and_how_to_raise_it() {
     );
     nothing_written(tmp.path());
     // the command line's overrides are held to the same limits
-    let s = scenario(tmp.path(), "[output]\nrate_hz = 10000.0\n");
+    let s = paper_scenario(tmp.path(), "[output]\nrate_hz = 10000.0\n");
     fails_with(
         &trackride(
             &[
@@ -220,7 +193,7 @@ fn the_name_names_a_directory_in_out_and_nothing_else() {
     let work = tmp.path().join("a/b");
     std::fs::create_dir_all(&work).unwrap();
     for name in ["../../x", "/tmp/trackride-name-test", ".."] {
-        let s = scenario(&work, &format!("name = {name:?}\nduration_s = 6.0\n"));
+        let s = paper_scenario(&work, &format!("name = {name:?}\nduration_s = 6.0\n"));
         fails_with(
             &trackride(&["simulate", s.to_str().unwrap()], &work),
             &["s.toml", "`name`", "plain file name"],
@@ -233,7 +206,7 @@ fn the_name_names_a_directory_in_out_and_nothing_else() {
 #[test]
 fn terrain_leaves_no_file_when_it_fails_after_building_the_road() {
     let tmp = tempfile::tempdir().unwrap();
-    let s = scenario(tmp.path(), "");
+    let s = paper_scenario(tmp.path(), "");
     // a 22 m road leaves too little past the 20 m fade-in for the statistics
     fails_with(
         &trackride(

@@ -2,18 +2,11 @@
 //! columns and rows as the CSV run (t and distance bit for bit, the rest within the CSV's
 //! 7 significant digits), the same summary, and only inside the run directory's swap.
 
+mod common;
+
+use common::{ok, trackride};
 use parquet::file::reader::{FileReader, SerializedFileReader};
 use parquet::record::RowAccessor;
-use std::path::Path;
-use std::process::{Command, Output};
-
-fn trackride(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
 
 #[test]
 fn parquet_run_matches_the_csv_run() {
@@ -32,7 +25,7 @@ fn parquet_run_matches_the_csv_run() {
             ],
             dir,
         );
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        ok(&o);
     };
     run("csv", "csv");
     run("pq", "parquet");

@@ -8,23 +8,11 @@
 //! TRACKRIDE_REQUIRE_BROWSER is set, as `.ci/run` sets it after installing Debian's
 //! `chromium-headless-shell`.
 
+mod common;
+
+use common::{examples, ok, trackride};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn trackride(args: &[&str], cwd: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
 
 /// The browser to use, or None (after saying why) when the test is to be skipped.
 fn browser() -> Option<PathBuf> {
@@ -167,7 +155,7 @@ fn a_run_report_renders_with_its_numbers_and_every_chart_offline() {
         &["simulate", "--duration", "12", "--report", "--out", "run"],
         tmp.path(),
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     let dir = tmp.path().join("run");
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
@@ -282,7 +270,7 @@ fn a_study_report_renders_its_table_and_charts_offline() {
         &["sweep", study.to_str().unwrap(), "--out", "s", "--report"],
         tmp.path(),
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     let (dom, urls) = render(&browser, &tmp.path().join("s/report.html"), tmp.path());
     assert_nothing_external(&dom, &urls);
     let rows = table_rows(&dom, "study-table");

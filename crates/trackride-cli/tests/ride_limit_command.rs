@@ -3,23 +3,9 @@
 //! speed_kmh}`), writes its CSV, JSON and charts, and bad arguments fail with a message that
 //! names the flag, without a panic.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn trackride(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
-
-fn fails_with(o: &Output, fragment: &str) {
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "expected failure; stderr: {e}");
-    assert!(!e.contains("panicked"), "panic: {e}");
-    assert!(e.contains(fragment), "message lacks `{fragment}`: {e}");
-}
+use common::{fails_with, ok, trackride};
 
 #[test]
 fn a_small_study_prints_the_documented_json_and_writes_every_file() {
@@ -47,7 +33,7 @@ fn a_small_study_prints_the_documented_json_and_writes_every_file() {
         ],
         dir.path(),
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let ap = &v["absorbed_power_limit"][0];
     assert!((ap["rms_in"].as_f64().unwrap() - 2.0).abs() < 1e-12);
@@ -77,23 +63,23 @@ fn bad_arguments_name_the_flag() {
     let dir = tempfile::tempdir().unwrap();
     fails_with(
         &trackride(&["ride-limit", "--courses", "rough"], dir.path()),
-        "--courses",
+        &["--courses"],
     );
     fails_with(
         &trackride(&["ride-limit", "--obstacles=-3in"], dir.path()),
-        "--obstacles",
+        &["--obstacles"],
     );
     fails_with(
         &trackride(&["ride-limit", "--v-max-kmh", "2"], dir.path()),
-        "--v-max-kmh",
+        &["--v-max-kmh"],
     );
     fails_with(
         &trackride(&["ride-limit", "--seeds", "0"], dir.path()),
-        "--seeds",
+        &["--seeds"],
     );
     fails_with(
         &trackride(&["ride-limit", "--courses", "missing.csv"], dir.path()),
-        "missing.csv",
+        &["missing.csv"],
     );
     assert!(
         !dir.path().join("out").exists(),

@@ -4,28 +4,12 @@
 //! next run removes those of a killed one, and a second run into the same place is refused
 //! while the first writes. A reader that closes stdout early is not an error.
 
+mod common;
+
+use common::{examples, stderr, trackride};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 use std::time::Duration;
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
-
-fn trackride(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// A long run of the paper's case into `out` (600 s: it is stopped long before its end).
 fn long_run(cwd: &Path, out: &str) -> Child {

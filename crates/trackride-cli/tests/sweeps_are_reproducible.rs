@@ -5,19 +5,16 @@
 //! speeds have different lengths, so a comfort analysis whose FFT plans depended on what the
 //! process had analysed before gave other last digits in other thread orders.
 
+mod common;
+
+use common::{examples, ok, trackride};
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Command, Output, Stdio};
 use std::sync::OnceLock;
 use std::time::Duration;
 
 const FILES: [&str; 3] = ["results.jsonl", "results.csv", "cases.csv"];
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .canonicalize()
-        .unwrap()
-}
 
 fn study() -> PathBuf {
     examples().join("study-pressure-speed.toml")
@@ -37,7 +34,7 @@ fn sweep(out: &Path, threads: usize) -> Command {
 
 fn run_sweep(out: &Path, threads: usize) {
     let o = sweep(out, threads).output().unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
 }
 
 /// The uninterrupted one-thread sweep, made once for the tests of this file.
@@ -131,7 +128,7 @@ fn simulate_gives_the_sweep_row_of_the_same_case() {
             .arg(tmp.path().join(format!("{speed}-{seed}")))
             .output()
             .unwrap();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        ok(&o);
         let single: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         let key = format!("pressure set=A; speed_kmh={speed:?}");
         let row = rows
@@ -148,32 +145,31 @@ fn simulate_gives_the_sweep_row_of_the_same_case() {
     }
 }
 
-fn trackride(args: &[&std::ffi::OsStr]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn shard(out: &Path, spec: &str) {
-    let o = trackride(&[
+/// Shard `spec` of the study, one thread, into `out`.
+fn run_shard(out: &Path, spec: &str) -> Output {
+    let study = study();
+    let args: [&OsStr; 8] = [
         "sweep".as_ref(),
-        study().as_os_str(),
+        study.as_os_str(),
         "--shard".as_ref(),
         spec.as_ref(),
         "--out".as_ref(),
         out.as_os_str(),
         "--threads".as_ref(),
         "1".as_ref(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ];
+    trackride(&args, out.parent().unwrap())
 }
 
-fn merge(dirs: &[PathBuf], out: &Path) -> std::process::Output {
-    let mut args: Vec<&std::ffi::OsStr> = vec!["merge".as_ref()];
+fn shard(out: &Path, spec: &str) {
+    ok(&run_shard(out, spec));
+}
+
+fn merge(dirs: &[PathBuf], out: &Path) -> Output {
+    let mut args: Vec<&OsStr> = vec!["merge".as_ref()];
     args.extend(dirs.iter().map(|d| d.as_os_str()));
     args.extend(["--out".as_ref(), out.as_os_str(), "--no-charts".as_ref()]);
-    trackride(&args)
+    trackride(&args, out.parent().unwrap())
 }
 
 /// Three shards (10, 10 and 10 of the 30 runs, interleaved), one of them killed part-way and
@@ -215,7 +211,7 @@ fn sharded_and_merged_gives_the_same_bytes() {
         &[dirs[2].clone(), dirs[0].clone(), dirs[1].clone()],
         &merged,
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     assert_same_files(reference(), &merged, "shards 1-3/3 merged");
 
     // a missing shard is a gap, one given twice an overlap
@@ -249,14 +245,7 @@ fn bad_shard_specs_and_foreign_shards_are_refused() {
         ("a/b", "write i/N"),
     ] {
         let out = tmp.path().join("never");
-        let o = trackride(&[
-            "sweep".as_ref(),
-            study().as_os_str(),
-            "--shard".as_ref(),
-            spec.as_ref(),
-            "--out".as_ref(),
-            out.as_os_str(),
-        ]);
+        let o = run_shard(&out, spec);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(1), "--shard {spec}: {err}");
         assert!(
@@ -269,16 +258,19 @@ fn bad_shard_specs_and_foreign_shards_are_refused() {
     let ours = tmp.path().join("ours");
     shard(&ours, "1/2");
     let theirs = tmp.path().join("theirs");
-    let o = trackride(&[
-        "sweep".as_ref(),
-        examples().join("study-damper.toml").as_os_str(),
-        "--shard".as_ref(),
-        "2/2".as_ref(),
-        "--out".as_ref(),
-        theirs.as_os_str(),
-        "--no-charts".as_ref(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = trackride::<&OsStr>(
+        &[
+            "sweep".as_ref(),
+            examples().join("study-damper.toml").as_os_str(),
+            "--shard".as_ref(),
+            "2/2".as_ref(),
+            "--out".as_ref(),
+            theirs.as_os_str(),
+            "--no-charts".as_ref(),
+        ],
+        tmp.path(),
+    );
+    ok(&o);
     let o = merge(&[ours, theirs], &tmp.path().join("merged"));
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");

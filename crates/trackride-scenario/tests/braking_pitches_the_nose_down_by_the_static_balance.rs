@@ -9,8 +9,10 @@
 //! 3 m/s² of `examples/paper-braking.toml` the pitch is ten times larger and the gas springs
 //! and stops are far from linear (docs/COSIM.md gives the measured departure).
 
+mod common;
+
+use common::example;
 use nalgebra::DVector;
-use std::path::Path;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Excitation, Formulation, Observer, Sample, StationRecords};
 use trackride_linear::{LinearisationParameters, linearise};
@@ -51,9 +53,7 @@ fn braking_run(file: &str, h_cg_m: f64, decel: f64) -> (ScenarioRun, Pitch) {
         .unwrap()
         .validate()
         .unwrap();
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
-    let mut vehicle: VehicleSpec =
-        toml::from_str(&std::fs::read_to_string(examples.join(file)).unwrap()).unwrap();
+    let mut vehicle: VehicleSpec = example(file);
     vehicle.hull.h_cg_m = h_cg_m;
     let run = ScenarioRun::new(scenario, vehicle.validate().unwrap(), None).unwrap();
     let mut pitch = Pitch::default();

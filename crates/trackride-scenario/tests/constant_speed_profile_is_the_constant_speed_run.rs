@@ -3,7 +3,9 @@
 //! summary, on the calibrated case A, however many points the profile has. A profile that
 //! changes speed gives a different run, so the comparison can fail.
 
-use std::path::Path;
+mod common;
+
+use common::{example, examples};
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Observer, Sample};
 use trackride_scenario::{ScenarioRun, ScenarioSpec};
@@ -32,10 +34,6 @@ impl Observer for Bits {
     }
 }
 
-fn examples() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
-
 /// The calibrated case A, with `[speed]` in place of its `speed_kmh` when given.
 fn run(speed: Option<&str>) -> (Vec<u64>, String) {
     let mut text =
@@ -47,9 +45,7 @@ fn run(speed: Option<&str>) -> (Vec<u64>, String) {
         .unwrap()
         .validate()
         .unwrap();
-    let vehicle: VehicleSpec =
-        toml::from_str(&std::fs::read_to_string(examples().join(&scenario.vehicle)).unwrap())
-            .unwrap();
+    let vehicle: VehicleSpec = example(&scenario.vehicle);
     let run = ScenarioRun::new(scenario, vehicle.validate().unwrap(), None).unwrap();
     let mut bits = Bits::default();
     let out = run.run(&mut bits).unwrap();

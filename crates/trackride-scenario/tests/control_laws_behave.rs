@@ -4,18 +4,16 @@
 //! peak of the transmissibility, measured by driving a symmetric vehicle over sinusoidal
 //! roads; and the default integrator settings are converged for the switching laws.
 
+mod common;
+
+use common::example;
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Observer, Sample};
 use trackride_scenario::{ModelKind, RunOutput, ScenarioRun, ScenarioSpec, SeriesLayout};
 
-fn examples() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
-
 /// A scenario file's table with `edit` applied.
 fn scenario_table(file: &str, edit: impl FnOnce(&mut toml::Table)) -> toml::Table {
-    let mut t: toml::Table =
-        toml::from_str(&std::fs::read_to_string(examples().join(file)).unwrap()).unwrap();
+    let mut t: toml::Table = example(file);
     edit(&mut t);
     t
 }
@@ -25,9 +23,7 @@ fn prepare(scenario: toml::Table, vehicle: Option<VehicleSpec>, model: ModelKind
     let spec: ScenarioSpec = scenario.try_into().unwrap();
     let mut sc = spec.validate().unwrap();
     sc.model = model;
-    let vehicle = vehicle.unwrap_or_else(|| {
-        toml::from_str(&std::fs::read_to_string(examples().join(&sc.vehicle)).unwrap()).unwrap()
-    });
+    let vehicle = vehicle.unwrap_or_else(|| example(&sc.vehicle));
     ScenarioRun::new(sc, vehicle.validate().unwrap(), None).unwrap()
 }
 
@@ -250,9 +246,7 @@ fn a_vanishing_lag_converges_to_the_instantaneous_law() {
 /// on a road of that wavelength both axles move in phase, so the hull only bounces (a
 /// quarter-vehicle in effect). Torsion bars and rotary dampers after the M113's.
 fn symmetric_vehicle(spacing_m: f64) -> VehicleSpec {
-    let mut v: toml::Table =
-        toml::from_str(&std::fs::read_to_string(examples().join("m113-vehicle.toml")).unwrap())
-            .unwrap();
+    let mut v: toml::Table = example("m113-vehicle.toml");
     let cg = 1.944;
     // the wheel centre trails its pivot by L sin γ at the static angle (about 65°)
     let arm_m = v["stations"]["arm_length_m"].as_float().unwrap();

@@ -3,14 +3,14 @@
 //! lie a rounding error more or less than `event_step_s = 1e-3` s apart, and a step of that
 //! length across a contact change is taken, not retried at the same length without end.
 
+mod common;
+
+use common::example;
 use trackride_scenario::{ScenarioRun, ScenarioSpec};
 
 #[test]
 fn a_sampled_controller_runs_with_event_steps() {
-    let examples = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
-    let mut t: toml::Table =
-        toml::from_str(&std::fs::read_to_string(examples.join("paper-case-a.toml")).unwrap())
-            .unwrap();
+    let mut t: toml::Table = example("paper-case-a.toml");
     t.insert("duration_s".into(), 2.0.into());
     let terrain = t["terrain"].as_table_mut().unwrap();
     terrain.insert("class".into(), "D".into());
@@ -30,8 +30,7 @@ fn a_sampled_controller_runs_with_event_steps() {
     );
     let spec: ScenarioSpec = t.try_into().unwrap();
     let sc = spec.validate().unwrap();
-    let vehicle: trackride_core::vehicle::VehicleSpec =
-        toml::from_str(&std::fs::read_to_string(examples.join(&sc.vehicle)).unwrap()).unwrap();
+    let vehicle: trackride_core::vehicle::VehicleSpec = example(&sc.vehicle);
     let out = ScenarioRun::new(sc, vehicle.validate().unwrap(), None)
         .unwrap()
         .run(&mut trackride_core::Ignore)

@@ -1,13 +1,11 @@
 //! Every shipped example file loads and validates, and the paper files hold exactly the
 //! MODEL.md defaults.
 
-use std::path::Path;
+mod common;
+
+use common::examples;
 use trackride_core::vehicle::{CASE_A_PRESSURES_BAR, CASE_B_PRESSURES_BAR, VehicleSpec};
 use trackride_scenario::ScenarioSpec;
-
-fn examples() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
 
 #[test]
 fn every_example_vehicle_and_scenario_validates() {

@@ -10,14 +10,12 @@
 //! mean a_x). Stepping is deterministic: the same steps give the same
 //! bits.
 
-use std::path::Path;
+mod common;
+
+use common::{example, examples};
 use trackride_core::vehicle::VehicleSpec;
 use trackride_core::{Observer, Sample, StepInputs};
 use trackride_scenario::{ScenarioRun, ScenarioSpec};
-
-fn examples() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
 
 fn scenario_run(file: &str) -> ScenarioRun {
     scenario_run_with(file, "")
@@ -30,9 +28,7 @@ fn scenario_run_with(file: &str, extra: &str) -> ScenarioRun {
         .unwrap()
         .validate()
         .unwrap();
-    let vehicle: VehicleSpec =
-        toml::from_str(&std::fs::read_to_string(examples().join(&scenario.vehicle)).unwrap())
-            .unwrap();
+    let vehicle: VehicleSpec = example(&scenario.vehicle);
     ScenarioRun::new(scenario, vehicle.validate().unwrap(), None).unwrap()
 }
 

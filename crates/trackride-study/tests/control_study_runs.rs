@@ -4,15 +4,14 @@
 //! keeps to the passive vehicle's bump-stop contacts, bad study files name the key, and the
 //! shipped study files load and validate.
 
+mod common;
+
+use common::examples;
 use std::path::{Path, PathBuf};
 use trackride_scenario::{ScenarioRun, ScenarioSpec};
 use trackride_study::control_study::evaluation::{AW, BUMP_STOPS, METRICS};
 use trackride_study::control_study::{ControlStudy, DEFAULT_MAX_RUNS};
 use trackride_study::read_file;
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
 
 /// A study file in `dir` on the M113 case, with `laws` appended.
 fn write_study(dir: &Path, laws: &str) -> PathBuf {

@@ -4,13 +4,12 @@
 //! and evaluation count. A change to the model that moves the fit fails here; regenerate the
 //! files with that command (docs/CALIBRATION.md) and commit them with the change.
 
+mod common;
+
+use common::repo;
 use std::path::Path;
 use trackride_study::calibrate::Calibration;
 use trackride_study::read_file;
-
-fn repo() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
 
 fn table(path: &Path) -> toml::Table {
     std::fs::read_to_string(path).unwrap().parse().unwrap()

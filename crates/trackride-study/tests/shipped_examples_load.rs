@@ -2,13 +2,11 @@
 //! calibration's start point and both corners of its box), and the calibrated paper files
 //! carry the values the calibration report names. Nothing is simulated here.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::examples;
 use trackride_study::calibrate::Calibration;
 use trackride_study::{BaseInputs, Study, read_file};
-
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
 
 #[test]
 fn study_examples_expand_to_their_cases() {

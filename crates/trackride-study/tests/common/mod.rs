@@ -1,11 +1,22 @@
-//! Small, fast fixtures: the paper's vehicle on a class-E-level road (smooth, non-chaotic
-//! response), 6 s runs with a 5 m fade-in, RK4 at 2 ms, output at 200 Hz.
+//! What the tests of this crate share: the repository and its examples, and small, fast
+//! fixtures: the paper's vehicle on a class-E-level road (smooth, non-chaotic response), 6 s
+//! runs with a 5 m fade-in, RK4 at 2 ms, output at 200 Hz.
 #![allow(dead_code)] // each test binary uses a part of the fixtures
 
 use std::path::{Path, PathBuf};
 
+/// The workspace root.
+pub fn repo() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+/// The shipped examples.
+pub fn examples() -> PathBuf {
+    repo().join("examples")
+}
+
 pub fn vehicle_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper-vehicle-a.toml")
+    examples().join("paper-vehicle-a.toml")
 }
 
 pub fn scenario_text(duration_s: f64) -> String {
