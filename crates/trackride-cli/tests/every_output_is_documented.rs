@@ -2,23 +2,12 @@
 //! `static --json` that a run writes, with its unit; docs/STUDIES.md every study metric with
 //! the unit the charts use. A new output without a line in the docs fails here.
 
+mod common;
+
+use common::{examples, ok, repo, scenario, trackride};
 use std::collections::BTreeSet;
 use std::path::Path;
-use std::process::Command;
-
-fn repo() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
-
-fn trackride(args: &[&str], cwd: &Path) -> std::process::Output {
-    let o = Command::new(env!("CARGO_BIN_EXE_trackride"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    o
-}
+use trackride_scenario::columns::{HULL, Meaning, SPEED, StationQuantity, meaning_of};
 
 /// The first-column names (`` `name` ``) of every table row in a document.
 fn documented(doc: &str) -> BTreeSet<String> {
@@ -78,15 +67,34 @@ const RUNS: &[(&str, &str)] = &[
     ("m113", "m113-case.toml"),
 ];
 
+/// `[control]` tables whose runs between them write every control column: a semi-active
+/// damper's coefficient, an actuator's force and power.
+const CONTROLLED: &[(&str, &str)] = &[
+    (
+        "semi-active",
+        "law = \"skyhook\"\nc_sky_n_s_per_m = 2e4\nc_min_n_s_per_m = 2e3\nc_max_n_s_per_m = 3e4\nstations = [\"L1\", \"R1\"]\n",
+    ),
+    (
+        "active",
+        "law = \"active-skyhook\"\nc_sky_n_s_per_m = 2e4\nforce_max_n = 2e4\nstations = [\"L1\", \"R1\"]\n",
+    ),
+];
+
+/// The columns of a written `timeseries.csv`.
+fn header(run_dir: &Path) -> Vec<String> {
+    let csv = std::fs::read_to_string(run_dir.join("timeseries.csv")).unwrap();
+    let first = csv.lines().next().unwrap();
+    first.split(',').map(str::to_string).collect()
+}
+
 #[test]
 fn every_output_is_documented() {
     let doc = std::fs::read_to_string(repo().join("docs/OUTPUTS.md")).unwrap();
     let listed = documented(&doc);
     let tmp = tempfile::tempdir().unwrap();
-    let examples = repo().join("examples");
     for (out, scenario) in RUNS {
-        let scenario = examples.join(scenario);
-        trackride(
+        let scenario = examples().join(scenario);
+        ok(&trackride(
             &[
                 "simulate",
                 scenario.to_str().unwrap(),
@@ -98,12 +106,10 @@ fn every_output_is_documented() {
                 out,
             ],
             tmp.path(),
-        );
-        let csv = std::fs::read_to_string(tmp.path().join(out).join("timeseries.csv")).unwrap();
-        let header = csv.lines().next().unwrap();
-        let missing: Vec<String> = header
-            .split(',')
-            .map(generic)
+        ));
+        let missing: Vec<String> = header(&tmp.path().join(out))
+            .iter()
+            .map(|c| generic(c))
             .filter(|c| !listed.contains(c))
             .collect();
         assert!(
@@ -125,9 +131,12 @@ fn every_output_is_documented() {
     }
 
     for vehicle in ["paper-vehicle-a.toml", "m113-vehicle.toml"] {
-        let vehicle = examples.join(vehicle);
-        let o = trackride(&["static", vehicle.to_str().unwrap(), "--json"], tmp.path());
-        let statics: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let vehicle = examples().join(vehicle);
+        let o = ok(&trackride(
+            &["static", vehicle.to_str().unwrap(), "--json"],
+            tmp.path(),
+        ));
+        let statics: serde_json::Value = serde_json::from_str(&o).unwrap();
         let mut keys = BTreeSet::new();
         paths(&statics, "", &mut keys);
         let missing: Vec<&String> = keys.iter().filter(|k| !listed.contains(*k)).collect();
@@ -151,4 +160,84 @@ fn every_study_metric_is_documented_with_its_unit() {
         let normalised = unit.replace("¹·⁷⁵", "^1.75");
         assert_eq!(doc_unit, normalised, "{name}");
     }
+}
+
+/// Every column a run writes, with and without a controller, has its unit and meaning in the
+/// column table, and the per-station ones name a station of the vehicle.
+#[test]
+fn every_column_written_is_in_the_column_table() {
+    let tmp = tempfile::tempdir().unwrap();
+    for (out, scenario) in RUNS {
+        let scenario = examples().join(scenario);
+        let args = [
+            "simulate",
+            scenario.to_str().unwrap(),
+            "--duration",
+            "3",
+            "--out",
+            out,
+        ];
+        ok(&trackride(&args, tmp.path()));
+    }
+    let m113 = examples().join("m113-vehicle.toml");
+    for (out, control) in CONTROLLED {
+        let extra = format!("duration_s = 3.0\n[control]\n{control}");
+        let s = scenario(tmp.path(), &m113, &extra);
+        ok(&trackride(
+            &["simulate", s.to_str().unwrap(), "--out", out],
+            tmp.path(),
+        ));
+    }
+    let mut seen = BTreeSet::new();
+    for (out, _) in RUNS.iter().chain(CONTROLLED) {
+        for c in header(&tmp.path().join(out)) {
+            let m = meaning_of(&c).unwrap_or_else(|| panic!("{out}: `{c}` is in no table"));
+            assert!(!m.unit.is_empty() && !m.description.is_empty(), "{c}");
+            if let Some((q, id)) = StationQuantity::of(&c) {
+                let side = id.starts_with('L') || id.starts_with('R');
+                assert!(side && id[1..].parse::<u32>().is_ok(), "{out}: `{c}`");
+                seen.insert(q);
+            }
+        }
+    }
+    assert_eq!(
+        seen.into_iter().collect::<Vec<_>>(),
+        StationQuantity::ALL,
+        "the runs write every per-station quantity"
+    );
+}
+
+/// docs/OUTPUTS.md's table of `timeseries.csv` is the column table: the same columns in the
+/// same order, each with its units-row unit and its meaning.
+#[test]
+fn the_documented_time_series_columns_are_the_column_table() {
+    let doc = std::fs::read_to_string(repo().join("docs/OUTPUTS.md")).unwrap();
+    let section = doc
+        .split("## `timeseries.csv`")
+        .nth(1)
+        .and_then(|s| s.split("\n## ").next())
+        .expect("docs/OUTPUTS.md has a timeseries.csv section");
+    let documented: Vec<[String; 3]> = section
+        .lines()
+        .filter(|l| l.starts_with("| `"))
+        .map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            [cells[1], cells[3], cells[4]].map(|c| c.trim_matches('`').to_string())
+        })
+        .collect();
+    let row = |name: String, m: Meaning| [name, m.unit.to_string(), m.description.to_string()];
+    let table: Vec<[String; 3]> = HULL
+        .iter()
+        .chain(&SPEED)
+        .map(|c| row(c.name.to_string(), c.meaning))
+        .chain(StationQuantity::ALL.map(|q| row(q.name("<id>"), q.column().meaning)))
+        .collect();
+    for (doc_row, table_row) in documented.iter().zip(&table) {
+        assert_eq!(
+            doc_row, table_row,
+            "docs/OUTPUTS.md against the column table"
+        );
+    }
+    let names = |rows: &[[String; 3]]| rows.iter().map(|r| r[0].clone()).collect::<Vec<_>>();
+    assert_eq!(names(&documented), names(&table));
 }

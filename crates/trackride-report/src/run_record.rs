@@ -8,19 +8,10 @@ use crate::error::ReportError;
 use crate::min_max_trace::MinMaxTrace;
 use std::io::Read;
 
-/// The hull and driver columns every time series has (docs/OUTPUTS.md).
-pub const HULL_COLUMNS: [&str; 10] = [
-    "t",
-    "distance",
-    "bounce",
-    "pitch",
-    "roll",
-    "bounce_acc",
-    "pitch_acc",
-    "roll_acc",
-    "driver_acc",
-    "driver_disp",
-];
+// The hull and driver columns every time series has, and what a per-station column holds:
+// the column table of trackride-scenario (`columns`), listed in docs/OUTPUTS.md.
+pub use trackride_scenario::columns::StationQuantity;
+pub use trackride_scenario::series::HULL_COLUMNS;
 
 /// Length of the stretch at the start of the statistics window kept at full resolution for
 /// the per-station time histories, s, and the most samples it keeps.
@@ -32,54 +23,6 @@ const TERRAIN_ZOOM_MAX_SAMPLES: usize = 20_000;
 
 /// The columns kept in full (over the statistics window) for their spectra.
 pub const SPECTRUM_COLUMNS: [&str; 4] = ["driver_acc", "bounce_acc", "pitch_acc", "roll_acc"];
-
-/// What a per-station column holds, named `<prefix><station id><suffix>`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum StationQuantity {
-    /// Total arm angle from the downward vertical, rad.
-    ArmAngle,
-    /// Ground contact force under the wheel, N.
-    PadForce,
-    /// Gas pressure of a hydro-gas unit, bar gauge.
-    GasPressure,
-    /// Torque of a torsion bar, N·m.
-    BarTorque,
-    /// Terrain height under the wheel, m.
-    Road,
-    /// Power the damper dissipates, W.
-    DamperPower,
-}
-
-impl StationQuantity {
-    pub const ALL: [StationQuantity; 6] = [
-        StationQuantity::ArmAngle,
-        StationQuantity::PadForce,
-        StationQuantity::GasPressure,
-        StationQuantity::BarTorque,
-        StationQuantity::Road,
-        StationQuantity::DamperPower,
-    ];
-
-    /// Column-name prefix and suffix around the station id.
-    pub fn affixes(self) -> (&'static str, &'static str) {
-        match self {
-            StationQuantity::ArmAngle => ("arm_angle_", "_rad"),
-            StationQuantity::PadForce => ("pad_force_", "_n"),
-            StationQuantity::GasPressure => ("gas_pressure_", "_bar"),
-            StationQuantity::BarTorque => ("bar_torque_", "_n_m"),
-            StationQuantity::Road => ("road_", "_m"),
-            StationQuantity::DamperPower => ("damper_power_", "_w"),
-        }
-    }
-
-    /// The station id if `column` is this quantity's column of a station.
-    fn station_of(self, column: &str) -> Option<&str> {
-        let (prefix, suffix) = self.affixes();
-        let id = column.strip_prefix(prefix)?.strip_suffix(suffix)?;
-        let plausible = !id.is_empty() && id.chars().all(|c| c.is_ascii_alphanumeric());
-        plausible.then_some(id)
-    }
-}
 
 /// Statistics of one column: over the statistics window, and its first value (t = 0, static
 /// equilibrium for the motions).
@@ -259,16 +202,13 @@ pub fn read_run_record(
         .collect();
     let mut stations: Vec<StationColumns> = Vec::new();
     for (c, name) in names.iter().enumerate() {
-        for q in StationQuantity::ALL {
-            if let Some(id) = q.station_of(name) {
-                match stations.iter_mut().find(|s| s.id == id) {
-                    Some(s) => s.columns.push((q, c)),
-                    None => stations.push(StationColumns {
-                        id: id.to_string(),
-                        columns: vec![(q, c)],
-                    }),
-                }
-                break;
+        if let Some((q, id)) = StationQuantity::of(name) {
+            match stations.iter_mut().find(|s| s.id == id) {
+                Some(s) => s.columns.push((q, c)),
+                None => stations.push(StationColumns {
+                    id: id.to_string(),
+                    columns: vec![(q, c)],
+                }),
             }
         }
     }

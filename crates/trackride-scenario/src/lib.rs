@@ -2,8 +2,10 @@
 //! (`spec`), the choice of equations (`model`: the paper's or the multibody reference), and
 //! the one path from a scenario to a finished run with its summary and ride comfort (`run`),
 //! which the command line, the studies, the ride-limit searches, the validation and the
-//! bindings all take.
+//! bindings all take. The columns of a run's time series, each with its unit and meaning
+//! (`columns`), and how a sample fills them (`series`).
 
+pub mod columns;
 pub mod control;
 mod error;
 pub mod finite;

@@ -1,33 +1,29 @@
 //! The time series of a run: one row of named columns per output sample, as
-//! `timeseries.csv` writes it and the bindings return it. SI units as the names say; gas
-//! pressures in bar gauge. Per-station columns follow the vehicle: `arm_angle_<id>_rad`,
-//! `pad_force_<id>_n` and `road_<id>_m` for every station, `gas_pressure_<id>_bar` for the
-//! stations with a hydro-gas unit, `bar_torque_<id>_n_m` for those with a torsion bar, and
-//! `damper_power_<id>_w` for every station (the columns of the paper's tank come first, in the
-//! order they have always had). Under a controller (MODEL.md §10), the controlled stations add
-//! `damping_<id>_n_s_per_m` (a semi-active damper's applied coefficient) or
-//! `actuator_force_<id>_n` and `actuator_power_<id>_w` (an active actuator's force and the
-//! power it delivers).
+//! `timeseries.csv` writes it and the bindings return it, with the names, units and meanings
+//! of the column table ([`columns`](crate::columns)). Per-station columns follow the vehicle:
+//! the arm angle, pad force and road height at every station, the gas pressure at the
+//! stations with a hydro-gas unit, the bar torque at those with a torsion bar, and the damper
+//! power at every station, in that order of quantities. Under a controller (MODEL.md §10), the
+//! controlled stations add a semi-active damper's applied coefficient, or an active
+//! actuator's force and the power it delivers.
 
+use crate::columns::{self, StationQuantity};
 use trackride_control::StationController;
 use trackride_core::Sample;
 use trackride_core::suspension::Spring;
 use trackride_core::units::PA_PER_BAR;
 use trackride_core::vehicle::Vehicle;
 
-/// The hull and driver columns, in order.
-pub const HULL_COLUMNS: [&str; 10] = [
-    "t",
-    "distance",
-    "bounce",
-    "pitch",
-    "roll",
-    "bounce_acc",
-    "pitch_acc",
-    "roll_acc",
-    "driver_acc",
-    "driver_disp",
-];
+/// The names of the hull and driver columns ([`columns::HULL`]), in order.
+pub const HULL_COLUMNS: [&str; 10] = {
+    let mut names = [""; 10];
+    let mut k = 0;
+    while k < names.len() {
+        names[k] = columns::HULL[k].name;
+        k += 1;
+    }
+    names
+};
 
 /// Which columns a vehicle's run has, and how a sample fills them.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,7 +41,6 @@ pub struct SeriesLayout {
 
 impl SeriesLayout {
     pub fn new(v: &Vehicle) -> SeriesLayout {
-        let ids: Vec<String> = v.stations.iter().map(|s| s.id.to_string()).collect();
         let kind = |want: fn(&Spring) -> bool| -> Vec<usize> {
             (0..v.stations.len())
                 .filter(|&k| want(&v.stations[k].spring))
@@ -54,20 +49,16 @@ impl SeriesLayout {
         let gas = kind(|s| matches!(s, Spring::HydroGas(_)));
         let bar = kind(|s| matches!(s, Spring::TorsionBar(_)));
         let mut names: Vec<String> = HULL_COLUMNS.iter().map(|s| s.to_string()).collect();
-        let all: Vec<usize> = (0..ids.len()).collect();
-        for (what, unit, stations) in [
-            ("arm_angle", "rad", &all),
-            ("pad_force", "n", &all),
-            ("gas_pressure", "bar", &gas),
-            ("road", "m", &all),
-            ("bar_torque", "n_m", &bar),
-            ("damper_power", "w", &all),
+        let all: Vec<usize> = (0..v.stations.len()).collect();
+        for (q, stations) in [
+            (StationQuantity::ArmAngle, &all),
+            (StationQuantity::PadForce, &all),
+            (StationQuantity::GasPressure, &gas),
+            (StationQuantity::Road, &all),
+            (StationQuantity::BarTorque, &bar),
+            (StationQuantity::DamperPower, &all),
         ] {
-            names.extend(
-                stations
-                    .iter()
-                    .map(|&k| format!("{what}_{}_{unit}", ids[k])),
-            );
+            names.extend(stations.iter().map(|&k| q.name(v.stations[k].id)));
         }
         SeriesLayout {
             names,
@@ -86,20 +77,22 @@ impl SeriesLayout {
             return layout;
         };
         let stations: Vec<usize> = c.stations().collect();
-        let id = |k: usize| v.stations[k].id.to_string();
-        if c.law().is_active() {
-            for (what, unit) in [("actuator_force", "n"), ("actuator_power", "w")] {
-                layout
-                    .names
-                    .extend(stations.iter().map(|&k| format!("{what}_{}_{unit}", id(k))));
-            }
+        let active = c.law().is_active();
+        let quantities: &[StationQuantity] = if active {
+            &[
+                StationQuantity::ActuatorForce,
+                StationQuantity::ActuatorPower,
+            ]
+        } else {
+            &[StationQuantity::Damping]
+        };
+        for q in quantities {
+            let names = stations.iter().map(|&k| q.name(v.stations[k].id));
+            layout.names.extend(names);
+        }
+        if active {
             layout.active = stations;
         } else {
-            layout.names.extend(
-                stations
-                    .iter()
-                    .map(|&k| format!("damping_{}_n_s_per_m", id(k))),
-            );
             layout.semi_active = stations;
         }
         layout
@@ -110,7 +103,7 @@ impl SeriesLayout {
     pub fn with_speed(mut self, varies: bool) -> SeriesLayout {
         if varies {
             self.names
-                .extend(["speed".to_string(), "longitudinal_acc".to_string()]);
+                .extend(columns::SPEED.iter().map(|c| c.name.to_string()));
             self.speed = true;
         }
         self
