@@ -5,8 +5,8 @@ use crate::error::TerrainError;
 /// One of the vehicle's two track lines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Track {
-    Left,
-    Right,
+    Left = 0,
+    Right = 1,
 }
 
 impl std::fmt::Display for Track {
@@ -23,8 +23,11 @@ impl std::fmt::Display for Track {
 pub struct Profile {
     spacing_m: f64,
     inv_spacing_per_m: f64,
-    left: Vec<f64>,
-    right: Vec<f64>,
+    /// Samples per track.
+    len: usize,
+    /// The left track's samples, then the right's: a wheel's track is an offset into one
+    /// buffer, so the lookup under all wheels has no branch on the track.
+    z: Vec<f64>,
 }
 
 impl Profile {
@@ -53,11 +56,14 @@ impl Profile {
                 });
             }
         }
+        let len = left.len();
+        let mut z = left;
+        z.extend_from_slice(&right);
         Ok(Profile {
             spacing_m,
             inv_spacing_per_m: 1.0 / spacing_m,
-            left,
-            right,
+            len,
+            z,
         })
     }
 
@@ -67,12 +73,12 @@ impl Profile {
 
     /// Samples per track.
     pub fn len(&self) -> usize {
-        self.left.len()
+        self.len
     }
 
     /// Always false: a profile holds at least two samples per track.
     pub fn is_empty(&self) -> bool {
-        self.left.is_empty()
+        self.len == 0
     }
 
     /// Distance covered by the samples, `(len - 1) * spacing_m`.
@@ -81,10 +87,14 @@ impl Profile {
     }
 
     pub fn track(&self, t: Track) -> &[f64] {
-        match t {
-            Track::Left => &self.left,
-            Track::Right => &self.right,
-        }
+        let start = self.offset(t);
+        &self.z[start..start + self.len]
+    }
+
+    /// Where track `t`'s samples start in `z` (a product, not a branch).
+    #[inline(always)]
+    fn offset(&self, t: Track) -> usize {
+        (t as usize) * self.len
     }
 
     /// Height at distance `s_m`: linear between samples, constant before 0 and past the end
@@ -116,31 +126,29 @@ impl Profile {
         at_m: &[f64; K],
         out: &mut [f64; K],
     ) {
-        let last_x = (self.left.len() - 1) as f64;
+        let last_x = (self.len - 1) as f64;
         let x: [f64; K] = std::array::from_fn(|k| at_m[k] * self.inv_spacing_per_m);
         let inside = x
             .iter()
             .fold(true, |all, &x| all & (x > 0.0) & (x < last_x));
-        if !inside {
+        if !inside || self.len > i32::MAX as usize {
             for k in 0..K {
                 out[k] = self.height(tracks[k], at_m[k]);
             }
             return;
         }
-        // the same truncation as `height` (0 < x < last here), through i64, which converts
-        // in one instruction each way
-        let cell: [i64; K] = std::array::from_fn(|k| x[k] as i64);
-        let frac: [f64; K] = std::array::from_fn(|k| x[k] - cell[k] as f64);
-        let (left, right) = (&self.left[..], &self.right[..]);
-        let last = left.len().min(right.len()) - 1;
+        // cells through i32, which converts four lanes in one instruction each way (AVX),
+        // truncating as `height` does
+        // SAFETY: 0 < x < len - 1 <= i32::MAX here, so each x is finite and its truncation
+        // representable.
+        let cell: [i32; K] = std::array::from_fn(|k| unsafe { x[k].to_int_unchecked::<i32>() });
+        let frac: [f64; K] = std::array::from_fn(|k| x[k] - f64::from(cell[k]));
+        // the last cell of the right track: `min` is a no-op here (cell < len - 1) that lets
+        // the compiler drop the bounds checks
+        let last = self.z.len() - 2;
         for k in 0..K {
-            let z = match tracks[k] {
-                Track::Left => left,
-                Track::Right => right,
-            };
-            // `min` is a no-op here (cell < last) that lets the compiler drop the bounds checks
-            let j = (cell[k] as usize).min(last - 1);
-            out[k] = lerp(z, j, frac[k]);
+            let j = (self.offset(tracks[k]) + cell[k] as usize).min(last);
+            out[k] = lerp(&self.z, j, frac[k]);
         }
     }
 }
