@@ -254,14 +254,20 @@ fn rebuilt_at(run: &trackride_scenario::ScenarioRun, speed_m_s: f64) -> Result<S
     Simulator::new(parts).map_err(|e| e.to_string())
 }
 
-/// The scenario in the resources directory and its simulator.
-fn load(
+/// The run of the scenario in the resources directory and its simulator, read as `trackride
+/// simulate` reads a scenario (its files found relative to it, each within its size limit);
+/// an error names the file, the key and the reason.
+pub fn load(
     resources: &std::path::Path,
 ) -> Result<(trackride_scenario::ScenarioRun, Simulator), String> {
     if resources.as_os_str().is_empty() {
         return Err("the importer gave no resource path".into());
     }
-    let run = trackride_cosim::load_run(resources).map_err(|e| e.to_string())?;
+    let scenario = resources.join(trackride_cosim::resources::SCENARIO_FILE);
+    let run = trackride_frontend::loading::scenario(&scenario)
+        .and_then(|l| l.run(&scenario))
+        // the whole chain: "in the vehicle named by …: cannot read …/vehicle.toml: …"
+        .map_err(|e| format!("{e:#}"))?;
     let simulator = run.simulator().map_err(|e| e.to_string())?;
     Ok((run, simulator))
 }

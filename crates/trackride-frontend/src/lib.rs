@@ -1,6 +1,6 @@
 //! trackride-frontend: what the command line (`trackride`) and the Python package
 //! (`trackride`) share, so both give the same documents and the same messages for the same
-//! inputs: input files read with errors that name the file, the line, the key and the reason
+//! inputs (and the FMU reads its scenario as they do): input files read with errors that name the file, the line, the key and the reason
 //! (`input`), the built-in example files and the loading of a scenario, its vehicle and its
 //! measured terrain, from files or tables, with dotted-key assignments (`loading`), the
 //! overridable run settings (`overrides`), a run and its `summary.json` (`simulation`,

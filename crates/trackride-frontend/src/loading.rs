@@ -9,8 +9,8 @@ use serde::de::DeserializeOwned;
 use std::path::{Path, PathBuf};
 use trackride_core::vehicle::{Vehicle, VehicleSpec};
 use trackride_core::{Prepared, SpecError};
-use trackride_scenario::{Scenario, ScenarioSpec};
-use trackride_study::{FileKind, ParamPath};
+use trackride_scenario::{Scenario, ScenarioRun, ScenarioSpec, Speed};
+use trackride_study::{FileKind, ParamPath, input_file};
 use trackride_terrain::measured::{Survey, SurveyGrid};
 use trackride_terrain::{Profile, Roughness, TerrainProfiles};
 
@@ -134,6 +134,14 @@ impl Loaded {
         Ok(())
     }
 
+    /// The run of the scenario (the file `path`, for messages): its vehicle in equilibrium,
+    /// its terrain built, ready to integrate or to step.
+    pub fn run(&self, path: &Path) -> Result<ScenarioRun> {
+        let prepared = prepare(&self.vehicle_path, self.vehicle.clone())?;
+        ScenarioRun::from_prepared(self.scenario.clone(), prepared, self.measured.as_ref())
+            .map_err(|e| anyhow!("{}: {e}", path.display()))
+    }
+
     /// What the run's terrain is, for the outputs: the kind, the grid the run used and, for a
     /// measured profile, whether it was used as surveyed or resampled.
     pub fn terrain_description(&self, profiles: &TerrainProfiles) -> serde_json::Value {
@@ -154,6 +162,33 @@ impl Loaded {
             d["measured"] = serde_json::json!(format!("{survey}{how}"));
         }
         d
+    }
+}
+
+/// The files a scenario names, found where `scenario` looks for them: relative to the
+/// scenario's directory (absolute names as they are).
+pub struct NamedFiles {
+    pub vehicle: PathBuf,
+    /// The measured profile (`terrain.file`), if it names one.
+    pub terrain: Option<PathBuf>,
+    /// The speed profile (`speed.file`), if it names one.
+    pub speed: Option<PathBuf>,
+}
+
+impl NamedFiles {
+    /// The files `scenario`, read from a file in `dir`, names.
+    pub fn of(dir: &Path, scenario: &Scenario) -> NamedFiles {
+        NamedFiles {
+            vehicle: dir.join(&scenario.vehicle),
+            terrain: match &scenario.terrain.roughness {
+                Roughness::Measured { file, .. } => Some(dir.join(file)),
+                _ => None,
+            },
+            speed: match &scenario.speed {
+                Speed::File { path, .. } => Some(dir.join(path)),
+                _ => None,
+            },
+        }
     }
 }
 
@@ -266,25 +301,20 @@ pub fn scenario_from(
                 .map_err(|e| source.spec_error(input.as_ref(), &e))?
         }
     };
-    let dir = source.dir();
+    let named = NamedFiles::of(&source.dir(), &scenario);
     let (vehicle_path, vehicle) = match vehicle {
         Some(v) => (v.name(), vehicle_from(v, assignments)?),
         None => {
-            let path = dir.join(&scenario.vehicle);
-            let v = vehicle_from(&Source::File(path.clone()), assignments)
+            let v = vehicle_from(&Source::File(named.vehicle.clone()), assignments)
                 .with_context(|| format!("in the vehicle named by {}", name.display()))?;
-            (path, v)
+            (named.vehicle, v)
         }
     };
-    let survey = match &scenario.terrain.roughness {
-        Roughness::Measured { file, .. } => Some(measured_survey(&dir.join(file))?),
-        _ => None,
-    };
+    let survey = named.terrain.as_deref().map(measured_survey).transpose()?;
     let mut scenario = scenario;
-    if let trackride_scenario::Speed::File { path: file, .. } = &scenario.speed {
-        let profile = speed_profile(&dir.join(file))?;
+    if let Some(file) = &named.speed {
         scenario
-            .set_speed_profile(profile)
+            .set_speed_profile(speed_profile(file)?)
             .map_err(|e| source.spec_error(None, &e))?;
     }
     Ok(Loaded {
@@ -299,16 +329,15 @@ pub fn scenario_from(
 /// A speed profile from CSV (`t_s,speed_kmh`; a regular file within
 /// `input_file::MAX_CSV_BYTES`); an error names the file and the line.
 pub fn speed_profile(path: &Path) -> Result<trackride_core::SpeedProfile> {
-    let text =
-        trackride_study::input_file::read_text(path, trackride_study::input_file::MAX_CSV_BYTES)
-            .with_context(|| format!("cannot read the speed file {}", path.display()))?;
+    let text = input_file::read_text(path, input_file::MAX_CSV_BYTES)
+        .with_context(|| format!("cannot read the speed file {}", path.display()))?;
     trackride_scenario::speed::read_csv(&text)
         .map_err(|e| anyhow!("{}:{}: {}", path.display(), e.line, e.reason))
 }
 
-/// The texts of a scenario's files as `scenario` reads them (the built-in copies of the
-/// shipped examples where the file is missing): the scenario, its vehicle, its measured
-/// terrain and its speed profile, when it names them.
+/// The texts of a scenario's files as `scenario` reads them (where it finds them, within its
+/// size limits, the built-in copies of the shipped examples where the file is missing): the
+/// scenario, its vehicle, its measured terrain and its speed profile, when it names them.
 pub struct ScenarioFiles {
     pub scenario: String,
     pub vehicle: Vec<u8>,
@@ -317,23 +346,18 @@ pub struct ScenarioFiles {
 }
 
 pub fn scenario_files(path: &Path, l: &Loaded) -> Result<ScenarioFiles> {
-    let dir = path.parent().unwrap_or(Path::new(""));
-    let read = |p: &Path| -> Result<Vec<u8>> {
-        std::fs::read(p).with_context(|| format!("cannot read {}", p.display()))
+    let named = NamedFiles::of(&Source::File(path.to_path_buf()).dir(), &l.scenario);
+    let read = |p: &Path, what: &str| -> Result<Vec<u8>> {
+        input_file::read_bytes(p, input_file::MAX_CSV_BYTES)
+            .with_context(|| format!("cannot read the {what} file {}", p.display()))
     };
-    let terrain = match &l.scenario.terrain.roughness {
-        Roughness::Measured { file, .. } => Some(read(&dir.join(file))?),
-        _ => None,
-    };
-    let speed = match &l.scenario.speed {
-        trackride_scenario::Speed::File { path: file, .. } => Some(read(&dir.join(file))?),
-        _ => None,
-    };
+    let terrain = named.terrain.as_deref().map(|p| read(p, "terrain"));
+    let speed = named.speed.as_deref().map(|p| read(p, "speed"));
     Ok(ScenarioFiles {
         scenario: read_input(path)?.text,
         vehicle: read_input(&l.vehicle_path)?.text.into_bytes(),
-        terrain,
-        speed,
+        terrain: terrain.transpose()?,
+        speed: speed.transpose()?,
     })
 }
 
@@ -343,7 +367,7 @@ pub fn measured_profile(path: &Path) -> Result<Profile> {
 
 /// A measured profile from CSV (a regular file within `input_file::MAX_CSV_BYTES`).
 pub fn measured_survey(path: &Path) -> Result<Survey> {
-    let f = trackride_study::input_file::open(path, trackride_study::input_file::MAX_CSV_BYTES)
+    let f = input_file::open(path, input_file::MAX_CSV_BYTES)
         .with_context(|| format!("cannot read the terrain file {}", path.display()))?;
     trackride_terrain::measured::read_survey(f).map_err(|e| anyhow!("{}: {e}", path.display()))
 }

@@ -66,6 +66,13 @@ pub fn read_text(path: &Path, limit: u64) -> io::Result<String> {
     Ok(text)
 }
 
+/// The whole of a file, within `limit` bytes.
+pub fn read_bytes(path: &Path, limit: u64) -> io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    open(path, limit)?.read_to_end(&mut bytes)?;
+    Ok(bytes)
+}
+
 /// A reader that fails once more than `limit` bytes came (the file grew after it was opened).
 struct Bounded<R> {
     inner: R,
@@ -100,6 +107,9 @@ mod tests {
         let e = read_text(&big, 1000).unwrap_err();
         assert!(e.to_string().contains("over the 1000 bytes limit"), "{e}");
         assert_eq!(read_text(&big, 2000).unwrap().len(), 2000);
+        let e = read_bytes(&big, 1999).unwrap_err();
+        assert!(e.to_string().contains("over the 1999 bytes limit"), "{e}");
+        assert_eq!(read_bytes(&big, 2000).unwrap(), vec![b'#'; 2000]);
         assert_eq!(size_text(MAX_TOML_BYTES), "16 MiB");
         assert_eq!(size_text(MAX_CSV_BYTES), "4 GiB");
     }

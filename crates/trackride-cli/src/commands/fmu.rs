@@ -9,7 +9,6 @@ use std::path::PathBuf;
 use trackride_cosim::package::built_library_name;
 use trackride_cosim::{Description, FmuContents, Resources, model_description, write_fmu};
 use trackride_frontend::loading;
-use trackride_scenario::ScenarioRun;
 
 /// The communication step the model description advises, s (docs/COSIM.md).
 const ADVISED_STEP_S: f64 = 1e-3;
@@ -44,9 +43,7 @@ pub fn run(a: Args) -> Result<()> {
         ));
     }
     let l = loading::scenario(&a.scenario)?;
-    let prepared = loading::prepare(&l.vehicle_path, l.vehicle.clone())?;
-    let run = ScenarioRun::from_prepared(l.scenario.clone(), prepared, l.measured.as_ref())
-        .map_err(|e| anyhow!("{}: {e}", a.scenario.display()))?;
+    let run = l.run(&a.scenario)?;
     run.simulator()
         .map_err(|e| anyhow!("{}: {e}", a.scenario.display()))?;
     let files = loading::scenario_files(&a.scenario, &l)?;
