@@ -353,6 +353,72 @@ fn simulate_plots_and_plot_draw_the_charts() {
 }
 
 #[test]
+fn fmu_packs_the_scenario_with_the_files_it_names() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (case, data) = (tmp.path().join("case"), tmp.path().join("data"));
+    std::fs::create_dir_all(&case).unwrap();
+    std::fs::create_dir_all(&data).unwrap();
+    std::fs::copy(examples().join("road-survey.csv"), data.join("road.csv")).unwrap();
+    std::fs::write(data.join("speed.csv"), "t_s,speed_kmh\n0,30\n6,20\n10,20\n").unwrap();
+    let vehicle = examples().join("paper-vehicle-a.toml");
+    let s = case.join("s.toml");
+    let text = |terrain: &str| {
+        format!(
+            "vehicle = {:?}\nduration_s = 10.0\n[speed]\nfile = \"../data/speed.csv\"\n\
+             [terrain]\nkind = \"measured\"\nfile = {terrain:?}\nramp_m = 10.0\n",
+            vehicle.to_str().unwrap()
+        )
+    };
+    std::fs::write(&s, text("../data/road.csv")).unwrap();
+    // any file stands in for the shared library: it is packed, not loaded
+    let library = data.join("library.so");
+    std::fs::write(&library, b"library").unwrap();
+    let args = |out: &str| {
+        [
+            "fmu".to_string(),
+            s.to_str().unwrap().into(),
+            "--out".into(),
+            out.into(),
+            "--library".into(),
+            library.to_str().unwrap().into(),
+        ]
+    };
+    let run = |out: &str| {
+        let a = args(out);
+        trackride(
+            &a.iter().map(String::as_str).collect::<Vec<_>>(),
+            tmp.path(),
+        )
+    };
+    let o = run("s.fmu");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let fmu = std::fs::read(tmp.path().join("s.fmu")).unwrap();
+    assert_eq!(&fmu[..4], b"PK\x03\x04", "a ZIP archive");
+    for name in [
+        "modelDescription.xml",
+        "resources/scenario.toml",
+        "resources/vehicle.toml",
+        "resources/terrain.csv",
+        "resources/speed.csv",
+    ] {
+        assert!(
+            fmu.windows(name.len()).any(|w| w == name.as_bytes()),
+            "{name} is not in the FMU"
+        );
+    }
+    fails_with(&run("s.zip"), &["--out", "s.zip", ".fmu"]);
+    std::fs::write(&s, text("../data")).unwrap();
+    fails_with(
+        &run("t.fmu"),
+        &["cannot read the terrain file", "data", "directory"],
+    );
+    assert!(
+        !tmp.path().join("t.fmu").exists(),
+        "no FMU from a bad scenario"
+    );
+}
+
+#[test]
 fn modes_json_lists_the_hull_and_wheel_hop_modes() {
     let tmp = tempfile::tempdir().unwrap();
     let v = examples().join("paper-vehicle-a.toml");
