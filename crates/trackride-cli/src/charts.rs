@@ -9,8 +9,10 @@ use trackride_plot::{FdpSpectrum, Series};
 /// The channels the charts need, sampled at the output rate (the paper figures' traces).
 pub use trackride_study::paper::Traces as ChartChannels;
 
-/// Read the chart channels from a `timeseries.csv` written by `trackride simulate`.
-pub fn read_csv(path: &Path) -> Result<ChartChannels> {
+/// Read what the charts draw from a `timeseries.csv` written by `trackride simulate`, in one
+/// pass: the chart channels, and the speed and pitch histories when it has a `speed` column
+/// (a run whose speed varies).
+pub fn read_csv(path: &Path) -> Result<(ChartChannels, Option<SpeedPitch>)> {
     let f = trackride_study::input_file::open(path, trackride_study::input_file::MAX_CSV_BYTES)
         .map_err(|e| anyhow!("cannot read {}: {e}", path.display()))?;
     let mut r = csv::Reader::from_reader(f);
@@ -18,8 +20,9 @@ pub fn read_csv(path: &Path) -> Result<ChartChannels> {
         .headers()
         .map_err(|e| anyhow!("{}: {e}", path.display()))?
         .clone();
+    let find = |name: &str| header.iter().position(|h| h == name);
     let col = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
+        find(name).ok_or_else(|| {
             anyhow!(
                 "{}: no column `{name}` (is this a trackride timeseries.csv?)",
                 path.display()
@@ -33,34 +36,41 @@ pub fn read_csv(path: &Path) -> Result<ChartChannels> {
         col("bounce_acc")?,
         col("driver_acc")?,
     ];
+    let speed_pitch_idx = find("speed").zip(find("pitch"));
     let mut c = ChartChannels::default();
+    let mut speed_pitch = speed_pitch_idx.map(|_| SpeedPitch::default());
     for (i, rec) in r.records().enumerate() {
         let rec = rec.map_err(|e| anyhow!("{}: {e}", path.display()))?;
         if i == 0 && rec.get(idx[0]).map(str::trim) == Some("s") {
             continue; // the units row of `simulate --units-row`
         }
-        let mut v = [0.0; 5];
-        for (j, &k) in idx.iter().enumerate() {
-            let cell = rec.get(k).unwrap_or("");
-            v[j] = cell.trim().parse().map_err(|_| {
+        let num = |k: usize| -> Result<f64> {
+            let cell = rec.get(k).unwrap_or("").trim();
+            cell.parse().map_err(|_| {
                 anyhow!(
                     "{}:{}: column `{}`: `{cell}` is not a number",
                     path.display(),
                     i + 2,
                     &header[k]
                 )
-            })?;
+            })
+        };
+        let t_s = num(idx[0])?;
+        c.t_s.push(t_s);
+        c.bounce_m.push(num(idx[1])?);
+        c.driver_disp_m.push(num(idx[2])?);
+        c.bounce_acc_m_s2.push(num(idx[3])?);
+        c.driver_acc_m_s2.push(num(idx[4])?);
+        if let (Some(sp), Some((v, p))) = (&mut speed_pitch, speed_pitch_idx) {
+            sp.t_s.push(t_s);
+            sp.speed_m_s.push(num(v)?);
+            sp.pitch_rad.push(num(p)?);
         }
-        c.t_s.push(v[0]);
-        c.bounce_m.push(v[1]);
-        c.driver_disp_m.push(v[2]);
-        c.bounce_acc_m_s2.push(v[3]);
-        c.driver_acc_m_s2.push(v[4]);
     }
     if c.t_s.len() < 16 {
         return Err(anyhow!("{}: only {} rows", path.display(), c.t_s.len()));
     }
-    Ok(c)
+    Ok((c, speed_pitch))
 }
 
 /// The speed and pitch histories of a run whose speed varies (MODEL.md §11), sampled at the
@@ -112,44 +122,6 @@ pub fn write_speed_pitch(dir: &Path, label: &str, c: &SpeedPitch) -> Result<Vec<
         files.push(p);
     }
     Ok(files)
-}
-
-/// Read the speed and pitch histories from a `timeseries.csv` that has a `speed` column (a
-/// run whose speed varies); None without one.
-pub fn read_speed_pitch(path: &Path) -> Result<Option<SpeedPitch>> {
-    let f = trackride_study::input_file::open(path, trackride_study::input_file::MAX_CSV_BYTES)
-        .map_err(|e| anyhow!("cannot read {}: {e}", path.display()))?;
-    let mut r = csv::Reader::from_reader(f);
-    let header = r
-        .headers()
-        .map_err(|e| anyhow!("{}: {e}", path.display()))?
-        .clone();
-    let col = |name: &str| header.iter().position(|h| h == name);
-    let (Some(t), Some(v), Some(p)) = (col("t"), col("speed"), col("pitch")) else {
-        return Ok(None);
-    };
-    let mut c = SpeedPitch::default();
-    for (i, rec) in r.records().enumerate() {
-        let rec = rec.map_err(|e| anyhow!("{}: {e}", path.display()))?;
-        if i == 0 && rec.get(t).map(str::trim) == Some("s") {
-            continue; // the units row
-        }
-        let num = |k: usize| -> Result<f64> {
-            let cell = rec.get(k).unwrap_or("").trim();
-            cell.parse().map_err(|_| {
-                anyhow!(
-                    "{}:{}: column `{}`: `{cell}` is not a number",
-                    path.display(),
-                    i + 2,
-                    &header[k]
-                )
-            })
-        };
-        c.t_s.push(num(t)?);
-        c.speed_m_s.push(num(v)?);
-        c.pitch_rad.push(num(p)?);
-    }
-    Ok(Some(c))
 }
 
 /// Draw all charts into `dir`, using samples at t ≥ `from_s` for the spectra. Returns the files.
@@ -247,4 +219,64 @@ pub fn write(
         files.push(p);
     }
     Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A `timeseries.csv` of 20 rows with a units row; `speed` adds a speed column.
+    fn timeseries(dir: &Path, speed: bool) -> PathBuf {
+        let mut text = String::from("t,bounce,pitch,driver_disp,bounce_acc,driver_acc");
+        text += if speed { ",speed\n" } else { "\n" };
+        text += "s,m,rad,m,m/s^2,m/s^2";
+        text += if speed { ",m/s\n" } else { "\n" };
+        for k in 0..20 {
+            let x = k as f64;
+            text += &format!(
+                "{},{},{},{},{},{}",
+                0.01 * x,
+                x,
+                -x,
+                2.0 * x,
+                3.0 * x,
+                4.0 * x
+            );
+            text += &if speed {
+                format!(",{}\n", 10.0 - 0.5 * x)
+            } else {
+                "\n".into()
+            };
+        }
+        let path = dir.join(if speed { "varies.csv" } else { "constant.csv" });
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    #[test]
+    fn one_pass_reads_the_chart_channels_and_the_speed_and_pitch() {
+        let dir = tempfile::tempdir().unwrap();
+        let (c, sp) = read_csv(&timeseries(dir.path(), true)).unwrap();
+        let sp = sp.expect("a speed column gives the speed and pitch histories");
+        assert_eq!(c.t_s.len(), 20);
+        assert_eq!(sp.t_s, c.t_s);
+        assert_eq!(c.driver_acc_m_s2[19], 76.0);
+        assert_eq!(c.driver_disp_m[3], 6.0);
+        assert_eq!(sp.speed_m_s[19], 0.5);
+        assert_eq!(sp.pitch_rad[7], -7.0);
+
+        let (c, sp) = read_csv(&timeseries(dir.path(), false)).unwrap();
+        assert!(sp.is_none(), "no speed column, no speed chart");
+        assert_eq!(c.bounce_m[5], 5.0);
+    }
+
+    #[test]
+    fn a_bad_speed_cell_names_the_file_line_and_column() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = timeseries(dir.path(), true);
+        let text = std::fs::read_to_string(&path).unwrap();
+        std::fs::write(&path, text.replacen(",9.5\n", ",fast\n", 1)).unwrap();
+        let e = read_csv(&path).err().unwrap().to_string();
+        assert!(e.contains("varies.csv:4: column `speed`: `fast`"), "{e}");
+    }
 }

@@ -353,6 +353,47 @@ fn simulate_plots_and_plot_draw_the_charts() {
 }
 
 #[test]
+fn plot_draws_the_speed_and_pitch_of_a_run_whose_speed_varies() {
+    let tmp = tempfile::tempdir().unwrap();
+    let braking = examples().join("paper-braking.toml");
+    let o = trackride(
+        &[
+            "simulate",
+            braking.to_str().unwrap(),
+            "--units-row",
+            "--out",
+            "run",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = trackride(
+        &["plot", "run/timeseries.csv", "--out", "again"],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let printed = String::from_utf8_lossy(&o.stdout);
+    for chart in ["displacement", "fdp", "speed", "pitch"] {
+        assert!(printed.contains(&format!("{chart}.png")), "{printed}");
+        let svg =
+            std::fs::read_to_string(tmp.path().join("again").join(format!("{chart}.svg"))).unwrap();
+        assert!(svg.contains("<svg"), "{chart}.svg");
+    }
+    let speed = std::fs::read_to_string(tmp.path().join("again/speed.svg")).unwrap();
+    assert!(speed.contains("forward speed"), "the speed chart");
+    // a run at constant speed has no speed column and no speed chart
+    let o = trackride(
+        &["simulate", "--duration", "8", "--out", "flat"],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = trackride(&["plot", "flat/timeseries.csv"], tmp.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!tmp.path().join("flat/speed.png").exists());
+    assert!(tmp.path().join("flat/fdp.png").exists());
+}
+
+#[test]
 fn fmu_packs_the_scenario_with_the_files_it_names() {
     let tmp = tempfile::tempdir().unwrap();
     let (case, data) = (tmp.path().join("case"), tmp.path().join("data"));

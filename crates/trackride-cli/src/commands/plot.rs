@@ -20,7 +20,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let c = charts::read_csv(&a.timeseries)?;
+    let (c, speed_pitch) = charts::read_csv(&a.timeseries)?;
     let dir = a
         .timeseries
         .parent()
@@ -44,8 +44,8 @@ pub fn run(a: Args) -> Result<()> {
             .unwrap_or_else(|| "run".into())
     });
     let mut files = charts::write(&out, &label, &c, 1.0 / dt, skip)?;
-    if let Some(sp) = charts::read_speed_pitch(&a.timeseries)? {
-        files.extend(charts::write_speed_pitch(&out, &label, &sp)?);
+    if let Some(sp) = &speed_pitch {
+        files.extend(charts::write_speed_pitch(&out, &label, sp)?);
     }
     for f in files {
         println!("wrote {}", f.display());
