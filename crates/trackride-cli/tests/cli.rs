@@ -394,6 +394,27 @@ fn plot_draws_the_speed_and_pitch_of_a_run_whose_speed_varies() {
 }
 
 #[test]
+fn simulate_report_and_report_of_the_run_make_the_same_page() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = trackride(
+        &["simulate", "--duration", "8", "--report", "--out", "run"],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let page = tmp.path().join("run/report.html");
+    let made_by_simulate = std::fs::read(&page).unwrap();
+    std::fs::remove_file(&page).unwrap();
+    let o = trackride(&["report", "run"], tmp.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let made_by_report = std::fs::read(&page).unwrap();
+    assert!(
+        made_by_simulate == made_by_report,
+        "the page of `simulate --report` differs from `report` of its directory"
+    );
+    assert!(String::from_utf8_lossy(&made_by_report).contains("run/summary.json"));
+}
+
+#[test]
 fn fmu_packs_the_scenario_with_the_files_it_names() {
     let tmp = tempfile::tempdir().unwrap();
     let (case, data) = (tmp.path().join("case"), tmp.path().join("data"));

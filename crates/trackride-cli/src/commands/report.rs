@@ -41,15 +41,26 @@ pub fn write_report(dir: &Path, out: Option<&Path>) -> Result<PathBuf> {
     }
 }
 
-/// The report of the run in `dir`, whose files the page and messages name as in `shown` (a
-/// run being written is read from its temporary directory).
+/// The report of the run in `dir`, whose files the page and messages name as in `shown`.
 pub fn write_run_report(dir: &Path, shown: &Path, out: Option<&Path>) -> Result<PathBuf> {
-    let summary_path = dir.join("summary.json");
     let summary_shown = shown.join("summary.json");
-    let text = std::fs::read_to_string(&summary_path)
+    let text = std::fs::read_to_string(dir.join("summary.json"))
         .with_context(|| format!("cannot read {}", summary_shown.display()))?;
     let summary: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| anyhow!("{}: {e}", summary_shown.display()))?;
+    write_run_report_with_summary(dir, shown, &summary, out)
+}
+
+/// The report of the run in `dir` with `summary`, the document of its `summary.json` (given
+/// by the run that has just made it); the page and messages name the files as in `shown` (a
+/// run being written is in its temporary directory).
+pub fn write_run_report_with_summary(
+    dir: &Path,
+    shown: &Path,
+    summary: &serde_json::Value,
+    out: Option<&Path>,
+) -> Result<PathBuf> {
+    let summary_shown = shown.join("summary.json");
     let from_s = summary["statistics_from_s"].as_f64().ok_or_else(|| {
         anyhow!(
             "{}: no `statistics_from_s`: is this a trackride summary.json?",
@@ -79,7 +90,7 @@ pub fn write_run_report(dir: &Path, shown: &Path, out: Option<&Path>) -> Result<
         Err(e) => return Err(anyhow!("cannot read {}: {e}", terrain_shown.display())),
     };
     let html = trackride_report::run_report(&RunReportInputs {
-        summary: &summary,
+        summary,
         summary_source: &summary_shown.display().to_string(),
         record: &record,
         terrain: terrain.as_ref(),

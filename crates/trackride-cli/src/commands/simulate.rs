@@ -206,7 +206,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.report {
         let terrain = out.create_file("terrain.csv")?;
         crate::run_files::write_terrain_csv(terrain, &run.profiles)?;
-        super::report::write_run_report(out.path(), &out_path, None)?;
+        super::report::write_run_report_with_summary(out.path(), &out_path, &report, None)?;
     }
     out.commit()?;
     for w in &warnings {
