@@ -9,7 +9,8 @@ use anyhow::{Result, anyhow};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use trackride_comfort::rotational::{RotationAxis, rotational_comfort};
-use trackride_frontend::{Source, loading, modes_document, statics_document};
+use trackride_frontend::modes_document::{self, AllWheelsSpeed};
+use trackride_frontend::{Source, loading, statics_document};
 use trackride_terrain::Track;
 
 fn json_text<T: serde::Serialize>(value: &T, what: &str) -> Result<String> {
@@ -58,8 +59,8 @@ pub fn modes(
         let vehicle = loading::vehicle_from(&source, &sets)?;
         let name = source.name();
         let p = loading::prepare(&name, vehicle)?;
-        let analysis = modes_document::analyse(&name, &p, kind, speed_kmh)
-            .map_err(|e| anyhow!("{}", e.to_string().replace("--speed-kmh", "speed_kmh")))?;
+        let speed = AllWheelsSpeed::from_kmh(speed_kmh).map_err(|e| anyhow!("speed_kmh: {e}"))?;
+        let analysis = modes_document::analyse(&name, &p, kind, speed)?;
         json_text(&analysis.document(&name), "modes")
     })
     .map_err(to_py)

@@ -102,6 +102,16 @@ def test_bad_acceleration_records_are_refused_clearly():
         trackride.comfort(np.zeros(5000), 500.0, signal="sideways")
 
 
+def test_a_bad_modes_speed_names_the_keyword_argument(cli):
+    vehicle = str(EXAMPLES / "paper-vehicle-a.toml")
+    with pytest.raises(trackride.InputError) as e:
+        trackride.modes(vehicle, speed_kmh=0.0)
+    assert message(e) == "speed_kmh: must be a positive number, got 0"
+    p = cli("modes", vehicle, "--speed-kmh", "0", check=False)
+    assert p.returncode == 1
+    assert p.stderr.strip() == "error: --speed-kmh: must be a positive number, got 0"
+
+
 def test_bad_sweeps_are_refused(tmp_path):
     with pytest.raises(trackride.InputError, match=r"chunk_size: must be from 1"):
         trackride.sweep(str(EXAMPLES / "study-damper.toml"), out=str(tmp_path), client=object(), chunk_size=0)

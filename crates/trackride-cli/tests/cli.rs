@@ -504,6 +504,17 @@ fn modes_json_lists_the_hull_and_wheel_hop_modes() {
     assert!((0.4..0.7).contains(&freq("pitch")));
     assert!((0.7..1.2).contains(&freq("roll")));
     assert!((15.0..21.0).contains(&freq("hop")));
+    for (bad, shown) in [("0", "0"), ("-20", "-20"), ("nan", "NaN")] {
+        fails_with(
+            &trackride(
+                &["modes", v.to_str().unwrap(), &format!("--speed-kmh={bad}")],
+                tmp.path(),
+            ),
+            &[&format!(
+                "--speed-kmh: must be a positive number, got {shown}"
+            )],
+        );
+    }
 }
 
 #[test]

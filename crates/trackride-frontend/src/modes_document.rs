@@ -1,5 +1,6 @@
 //! The linear modes of a vehicle about static equilibrium and the driver's transmissibility,
-//! as `trackride modes --json` prints them and `trackride.modes` returns them.
+//! as `trackride modes --json` prints them and `trackride.modes` returns them; the settings
+//! are checked here, each front end naming them as it spells them.
 
 use anyhow::{Result, anyhow};
 use serde_json::{Value, json};
@@ -13,6 +14,38 @@ use trackride_linear::{
     Linearisation, LinearisationParameters, ModalAnalysis, ModalInertia, linearise, modal_analysis,
 };
 use trackride_scenario::{Equations, ModelKind};
+
+/// The speed of the all-wheel terrain input, km/h: finite and positive (each wheel's input
+/// is the leading wheel's, delayed by its distance behind it over this speed).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AllWheelsSpeed(f64);
+
+/// A speed that cannot be the all-wheel input's, km/h; each front end names its own setting
+/// (a flag, a keyword argument) before the reason.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NotAPositiveSpeed(pub f64);
+
+impl std::fmt::Display for NotAPositiveSpeed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "must be a positive number, got {}", self.0)
+    }
+}
+
+impl std::error::Error for NotAPositiveSpeed {}
+
+impl AllWheelsSpeed {
+    pub fn from_kmh(speed_kmh: f64) -> Result<AllWheelsSpeed, NotAPositiveSpeed> {
+        if speed_kmh.is_finite() && speed_kmh > 0.0 {
+            Ok(AllWheelsSpeed(speed_kmh))
+        } else {
+            Err(NotAPositiveSpeed(speed_kmh))
+        }
+    }
+
+    pub fn kmh(self) -> f64 {
+        self.0
+    }
+}
 
 /// The modes of one vehicle and its transmissibility at one speed.
 pub struct ModesAnalysis {
@@ -29,18 +62,14 @@ pub struct ModesAnalysis {
 }
 
 /// Linearise `model`'s equations of `prepared` (the vehicle of `path`, for messages) and
-/// analyse them; the all-wheel input at `speed_kmh`.
+/// analyse them; the all-wheel input at `speed`.
 pub fn analyse(
     path: &Path,
     prepared: &Prepared,
     model: ModelKind,
-    speed_kmh: f64,
+    speed: AllWheelsSpeed,
 ) -> Result<ModesAnalysis> {
-    if !(speed_kmh.is_finite() && speed_kmh > 0.0) {
-        return Err(anyhow!(
-            "--speed-kmh: must be a positive number, got {speed_kmh}"
-        ));
-    }
+    let speed_kmh = speed.kmh();
     let lp = LinearisationParameters::default();
     let equations =
         Equations::build(model, prepared).map_err(|e| anyhow!("{}: {e}", path.display()))?;
@@ -67,7 +96,8 @@ pub fn analyse(
 }
 
 impl ModesAnalysis {
-    /// The `modes --json` document; `vehicle` names the vehicle file.
+    /// The modes document (`trackride modes --json`, `trackride.modes`); `vehicle` names the
+    /// vehicle file.
     pub fn document(&self, vehicle: &Path) -> Value {
         json!({
             "vehicle": vehicle.display().to_string(),
@@ -83,5 +113,19 @@ impl ModesAnalysis {
                 "station_L1": { "input": "terrain under station L1 only", "response": self.single },
             },
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_all_wheel_speed_is_finite_and_positive_and_its_error_names_no_setting() {
+        assert_eq!(AllWheelsSpeed::from_kmh(20.0).unwrap().kmh(), 20.0);
+        for bad in [0.0, -5.0, f64::NAN, f64::INFINITY] {
+            let e = AllWheelsSpeed::from_kmh(bad).unwrap_err().to_string();
+            assert_eq!(e, format!("must be a positive number, got {bad}"));
+        }
     }
 }

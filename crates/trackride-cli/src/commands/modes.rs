@@ -2,10 +2,10 @@
 //! labelled by dominant motion, and the transmissibility from terrain to the driver.
 
 use crate::files::{OutputDir, write_atomic};
-use anyhow::Result;
+use anyhow::{Result, anyhow};
 use std::path::PathBuf;
 use trackride_frontend::loading;
-use trackride_frontend::modes_document::{self, ModesAnalysis};
+use trackride_frontend::modes_document::{self, AllWheelsSpeed, ModesAnalysis};
 use trackride_linear::Mode;
 use trackride_linear::response::FrequencyResponse;
 use trackride_plot::{Series, xy_chart};
@@ -60,7 +60,8 @@ fn peak(r: &FrequencyResponse) -> (f64, f64) {
 pub fn run(a: Args) -> Result<()> {
     let (_, vehicle) = loading::vehicle(&a.vehicle)?;
     let prepared = loading::prepare(&a.vehicle, vehicle)?;
-    let analysis = modes_document::analyse(&a.vehicle, &prepared, a.model.kind(), a.speed_kmh)?;
+    let speed = AllWheelsSpeed::from_kmh(a.speed_kmh).map_err(|e| anyhow!("--speed-kmh: {e}"))?;
+    let analysis = modes_document::analyse(&a.vehicle, &prepared, a.model.kind(), speed)?;
     let report = analysis.document(&a.vehicle);
     let ModesAnalysis {
         lin,
