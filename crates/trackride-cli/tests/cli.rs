@@ -24,6 +24,18 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// A run that must succeed, its output.
+fn succeeds(args: &[&str], cwd: &Path) -> Output {
+    let o = trackride(args, cwd);
+    assert!(
+        o.status.success(),
+        "trackride {}: {}",
+        args.join(" "),
+        stderr(&o)
+    );
+    o
+}
+
 /// A failing run: non-zero exit, no panic, and every expected fragment in the message.
 fn fails_with(o: &Output, fragments: &[&str]) {
     let e = stderr(o);
@@ -356,7 +368,7 @@ fn simulate_plots_and_plot_draw_the_charts() {
 fn plot_draws_the_speed_and_pitch_of_a_run_whose_speed_varies() {
     let tmp = tempfile::tempdir().unwrap();
     let braking = examples().join("paper-braking.toml");
-    let o = trackride(
+    succeeds(
         &[
             "simulate",
             braking.to_str().unwrap(),
@@ -366,12 +378,10 @@ fn plot_draws_the_speed_and_pitch_of_a_run_whose_speed_varies() {
         ],
         tmp.path(),
     );
-    assert!(o.status.success(), "{}", stderr(&o));
-    let o = trackride(
+    let o = succeeds(
         &["plot", "run/timeseries.csv", "--out", "again"],
         tmp.path(),
     );
-    assert!(o.status.success(), "{}", stderr(&o));
     let printed = String::from_utf8_lossy(&o.stdout);
     for chart in ["displacement", "fdp", "speed", "pitch"] {
         assert!(printed.contains(&format!("{chart}.png")), "{printed}");
@@ -382,13 +392,11 @@ fn plot_draws_the_speed_and_pitch_of_a_run_whose_speed_varies() {
     let speed = std::fs::read_to_string(tmp.path().join("again/speed.svg")).unwrap();
     assert!(speed.contains("forward speed"), "the speed chart");
     // a run at constant speed has no speed column and no speed chart
-    let o = trackride(
+    succeeds(
         &["simulate", "--duration", "8", "--out", "flat"],
         tmp.path(),
     );
-    assert!(o.status.success(), "{}", stderr(&o));
-    let o = trackride(&["plot", "flat/timeseries.csv"], tmp.path());
-    assert!(o.status.success(), "{}", stderr(&o));
+    succeeds(&["plot", "flat/timeseries.csv"], tmp.path());
     assert!(!tmp.path().join("flat/speed.png").exists());
     assert!(tmp.path().join("flat/fdp.png").exists());
 }
@@ -396,16 +404,14 @@ fn plot_draws_the_speed_and_pitch_of_a_run_whose_speed_varies() {
 #[test]
 fn simulate_report_and_report_of_the_run_make_the_same_page() {
     let tmp = tempfile::tempdir().unwrap();
-    let o = trackride(
+    succeeds(
         &["simulate", "--duration", "8", "--report", "--out", "run"],
         tmp.path(),
     );
-    assert!(o.status.success(), "{}", stderr(&o));
     let page = tmp.path().join("run/report.html");
     let made_by_simulate = std::fs::read(&page).unwrap();
     std::fs::remove_file(&page).unwrap();
-    let o = trackride(&["report", "run"], tmp.path());
-    assert!(o.status.success(), "{}", stderr(&o));
+    succeeds(&["report", "run"], tmp.path());
     let made_by_report = std::fs::read(&page).unwrap();
     assert!(
         made_by_simulate == made_by_report,
@@ -435,24 +441,12 @@ fn fmu_packs_the_scenario_with_the_files_it_names() {
     // any file stands in for the shared library: it is packed, not loaded
     let library = data.join("library.so");
     std::fs::write(&library, b"library").unwrap();
-    let args = |out: &str| {
-        [
-            "fmu".to_string(),
-            s.to_str().unwrap().into(),
-            "--out".into(),
-            out.into(),
-            "--library".into(),
-            library.to_str().unwrap().into(),
-        ]
+    let (scenario, library) = (s.to_str().unwrap(), library.to_str().unwrap());
+    let pack = |out: &str| {
+        let args = ["fmu", scenario, "--out", out, "--library", library];
+        trackride(&args, tmp.path())
     };
-    let run = |out: &str| {
-        let a = args(out);
-        trackride(
-            &a.iter().map(String::as_str).collect::<Vec<_>>(),
-            tmp.path(),
-        )
-    };
-    let o = run("s.fmu");
+    let o = pack("s.fmu");
     assert!(o.status.success(), "{}", stderr(&o));
     let fmu = std::fs::read(tmp.path().join("s.fmu")).unwrap();
     assert_eq!(&fmu[..4], b"PK\x03\x04", "a ZIP archive");
@@ -468,10 +462,10 @@ fn fmu_packs_the_scenario_with_the_files_it_names() {
             "{name} is not in the FMU"
         );
     }
-    fails_with(&run("s.zip"), &["--out", "s.zip", ".fmu"]);
+    fails_with(&pack("s.zip"), &["--out", "s.zip", ".fmu"]);
     std::fs::write(&s, text("../data")).unwrap();
     fails_with(
-        &run("t.fmu"),
+        &pack("t.fmu"),
         &["cannot read the terrain file", "data", "directory"],
     );
     assert!(
