@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{examples, fails_with, scenario, stderr, trackride};
+use common::{examples, fails_with, ok, scenario, stderr, trackride};
 use std::path::{Path, PathBuf};
 
 fn vehicle_with(dir: &Path, from: &str, to: &str) -> PathBuf {
@@ -312,6 +312,115 @@ fn simulate_plots_and_plot_draw_the_charts() {
 }
 
 #[test]
+fn plot_draws_the_speed_and_pitch_of_a_run_whose_speed_varies() {
+    let tmp = tempfile::tempdir().unwrap();
+    let braking = examples().join("paper-braking.toml");
+    ok(&trackride(
+        &[
+            "simulate",
+            braking.to_str().unwrap(),
+            "--units-row",
+            "--out",
+            "run",
+        ],
+        tmp.path(),
+    ));
+    let printed = ok(&trackride(
+        &["plot", "run/timeseries.csv", "--out", "again"],
+        tmp.path(),
+    ));
+    for chart in ["displacement", "fdp", "speed", "pitch"] {
+        assert!(printed.contains(&format!("{chart}.png")), "{printed}");
+        let svg =
+            std::fs::read_to_string(tmp.path().join("again").join(format!("{chart}.svg"))).unwrap();
+        assert!(svg.contains("<svg"), "{chart}.svg");
+    }
+    let speed = std::fs::read_to_string(tmp.path().join("again/speed.svg")).unwrap();
+    assert!(speed.contains("forward speed"), "the speed chart");
+    // a run at constant speed has no speed column and no speed chart
+    ok(&trackride(
+        &["simulate", "--duration", "8", "--out", "flat"],
+        tmp.path(),
+    ));
+    ok(&trackride(&["plot", "flat/timeseries.csv"], tmp.path()));
+    assert!(!tmp.path().join("flat/speed.png").exists());
+    assert!(tmp.path().join("flat/fdp.png").exists());
+}
+
+#[test]
+fn simulate_report_and_report_of_the_run_make_the_same_page() {
+    let tmp = tempfile::tempdir().unwrap();
+    ok(&trackride(
+        &["simulate", "--duration", "8", "--report", "--out", "run"],
+        tmp.path(),
+    ));
+    let page = tmp.path().join("run/report.html");
+    let made_by_simulate = std::fs::read(&page).unwrap();
+    std::fs::remove_file(&page).unwrap();
+    ok(&trackride(&["report", "run"], tmp.path()));
+    let made_by_report = std::fs::read(&page).unwrap();
+    assert!(
+        made_by_simulate == made_by_report,
+        "the page of `simulate --report` differs from `report` of its directory"
+    );
+    assert!(String::from_utf8_lossy(&made_by_report).contains("run/summary.json"));
+}
+
+#[test]
+fn fmu_packs_the_scenario_with_the_files_it_names() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (case, data) = (tmp.path().join("case"), tmp.path().join("data"));
+    std::fs::create_dir_all(&case).unwrap();
+    std::fs::create_dir_all(&data).unwrap();
+    std::fs::copy(examples().join("road-survey.csv"), data.join("road.csv")).unwrap();
+    std::fs::write(data.join("speed.csv"), "t_s,speed_kmh\n0,30\n6,20\n10,20\n").unwrap();
+    let vehicle = examples().join("paper-vehicle-a.toml");
+    let s = case.join("s.toml");
+    let text = |terrain: &str| {
+        format!(
+            "vehicle = {:?}\nduration_s = 10.0\n[speed]\nfile = \"../data/speed.csv\"\n\
+             [terrain]\nkind = \"measured\"\nfile = {terrain:?}\nramp_m = 10.0\n",
+            vehicle.to_str().unwrap()
+        )
+    };
+    std::fs::write(&s, text("../data/road.csv")).unwrap();
+    // any file stands in for the shared library: it is packed, not loaded
+    let library = data.join("library.so");
+    std::fs::write(&library, b"library").unwrap();
+    let (scenario, library) = (s.to_str().unwrap(), library.to_str().unwrap());
+    let pack = |out: &str| {
+        let args = ["fmu", scenario, "--out", out, "--library", library];
+        trackride(&args, tmp.path())
+    };
+    let o = pack("s.fmu");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let fmu = std::fs::read(tmp.path().join("s.fmu")).unwrap();
+    assert_eq!(&fmu[..4], b"PK\x03\x04", "a ZIP archive");
+    for name in [
+        "modelDescription.xml",
+        "resources/scenario.toml",
+        "resources/vehicle.toml",
+        "resources/terrain.csv",
+        "resources/speed.csv",
+    ] {
+        assert!(
+            fmu.windows(name.len()).any(|w| w == name.as_bytes()),
+            "{name} is not in the FMU"
+        );
+    }
+    fails_with(&pack("s.zip"), &["--out", "s.zip", ".fmu"]);
+    std::fs::write(&s, text("../data")).unwrap();
+    fails_with(
+        &pack("t.fmu"),
+        &["cannot read the terrain file", "data", "directory"],
+    );
+    assert!(
+        !tmp.path().join("t.fmu").exists(),
+        "no FMU from a bad scenario"
+    );
+}
+
+#[test]
 fn modes_json_lists_the_hull_and_wheel_hop_modes() {
     let tmp = tempfile::tempdir().unwrap();
     let v = examples().join("paper-vehicle-a.toml");
@@ -335,6 +444,17 @@ fn modes_json_lists_the_hull_and_wheel_hop_modes() {
     assert!((0.4..0.7).contains(&freq("pitch")));
     assert!((0.7..1.2).contains(&freq("roll")));
     assert!((15.0..21.0).contains(&freq("hop")));
+    for (bad, shown) in [("0", "0"), ("-20", "-20"), ("nan", "NaN")] {
+        fails_with(
+            &trackride(
+                &["modes", v.to_str().unwrap(), &format!("--speed-kmh={bad}")],
+                tmp.path(),
+            ),
+            &[&format!(
+                "--speed-kmh: must be a positive number, got {shown}"
+            )],
+        );
+    }
 }
 
 #[test]
