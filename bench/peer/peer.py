@@ -86,6 +86,7 @@ def main(argv=None) -> int:
             "max_step_s": None if math.isinf(max_step) else max_step,
             "samples": int(result.t.size),
             "wall_time_s": result.wall_time_s,
+            "output_pass_time_s": result.output_pass_s,
             "rhs_evaluations": result.rhs_evaluations,
             "python": platform.python_version(),
             "numpy": numpy.__version__,

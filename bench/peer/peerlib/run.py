@@ -24,6 +24,7 @@ class Result:
     qdd: np.ndarray  # accelerations at the output times, (dof, samples)
     driver_acc: np.ndarray  # m/s^2
     wall_time_s: float  # solve_ivp alone
+    output_pass_s: float  # the accelerations at the output times, after solve_ivp
     rhs_evaluations: int
 
 
@@ -74,10 +75,12 @@ def simulate(case: Case, road: Road, rtol: float, atol: float, method: str = "RK
         raise PeerError(f"station {case.index[i]} on the {case.side[i]} side: the gas volume reached zero at t = {t_end} s")
     if sol.status != 0:
         raise PeerError(f"solve_ivp ({method}) failed: {sol.message}")
+    start = time.perf_counter()
     qdd = np.empty((dof, t_out.size))
     for j, t in enumerate(sol.t):
         qdd[:, j] = model.accelerations(sol.y[:, j], ground(t))
+    output_pass = time.perf_counter() - start
     driver = qdd[0] - case.driver_x * qdd[1] + case.driver_y * qdd[2]
     if not (np.all(np.isfinite(sol.y)) and np.all(np.isfinite(driver))):
         raise PeerError("the integration produced a non-finite state")
-    return Result(sol.t, sol.y, qdd, driver, wall, int(sol.nfev))
+    return Result(sol.t, sol.y, qdd, driver, wall, output_pass, int(sol.nfev))

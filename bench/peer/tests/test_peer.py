@@ -80,7 +80,7 @@ def test_the_command_line_writes_the_result_and_its_summary(tmp_path, capsys):
     assert t_last == 1.0 and np.isfinite(a_last)
     summary = json.loads((tmp_path / "result.json").read_text())
     assert summary["schema"] == "trackride-peer-result/1"
-    assert summary["samples"] == 101 and summary["wall_time_s"] > 0 and summary["rhs_evaluations"] > 0
+    assert summary["samples"] == 101 and summary["wall_time_s"] > 0 and summary["output_pass_time_s"] > 0 and summary["rhs_evaluations"] > 0
     assert json.loads(capsys.readouterr().out) == summary
     assert sorted(p.name for p in tmp_path.iterdir()) == ["case.json", "result.csv", "result.json", "road.csv"]
 

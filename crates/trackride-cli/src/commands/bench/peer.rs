@@ -5,9 +5,10 @@
 //! converged reference (trackride's Dormand–Prince at rtol 1e-9, atol 1e-10) over the
 //! statistics window, as its RMS and as its largest value, each relative to the reference's
 //! RMS there. For each accuracy target and measure the loosest tolerance that meets it is
-//! taken on each side and their integration times compared
-//! (trackride: the median of the integration alone; the peer: its `solve_ivp` call alone, as
-//! `peer.py` times it).
+//! taken on each side and the times of the same work compared: the states and the
+//! accelerations at every output time (trackride: the median of the integration, whose output
+//! samples are model evaluations; the peer: its `solve_ivp` call and the model evaluated at
+//! each output time after it, as `peer.py` times them).
 
 use super::{Case, describe, median};
 use crate::peer_case::peer_case;
@@ -53,7 +54,10 @@ pub struct PeerSetup {
 /// One run of one side at one tolerance.
 struct Rung {
     rtol: f64,
+    /// The states and accelerations at the output times, s.
     wall_s: f64,
+    /// Of which the accelerations after the integration (the peer's output pass), s.
+    output_pass_s: f64,
     evaluations: u64,
     /// Largest and RMS pointwise difference over the reference's RMS.
     max_rel: f64,
@@ -63,7 +67,7 @@ struct Rung {
 impl Rung {
     fn json(&self) -> Value {
         json!({ "rtol": self.rtol, "atol": self.rtol / 10.0, "wall_ms": self.wall_s * 1e3,
-            "rhs_evaluations": self.evaluations, "max_error_rel": self.max_rel, "rms_error_rel": self.rms_rel })
+            "output_pass_ms": self.output_pass_s * 1e3, "rhs_evaluations": self.evaluations, "max_error_rel": self.max_rel, "rms_error_rel": self.rms_rel })
     }
 }
 
@@ -210,6 +214,7 @@ pub fn compare(case: &Case, setup: &PeerSetup, repeats: usize, as_json: bool) ->
         ours.push(Rung {
             rtol,
             wall_s: median(times),
+            output_pass_s: 0.0,
             evaluations,
             max_rel,
             rms_rel,
@@ -280,14 +285,15 @@ pub fn compare(case: &Case, setup: &PeerSetup, repeats: usize, as_json: bool) ->
     let table = |name: &str, rungs: &[Rung]| {
         println!("  {name}");
         println!(
-            "    {:>8} {:>10} {:>11} {:>11} {:>9}",
-            "rtol", "wall ms", "evals", "RMS %", "largest %"
+            "    {:>8} {:>10} {:>14} {:>11} {:>11} {:>9}",
+            "rtol", "wall ms", "output pass ms", "evals", "RMS %", "largest %"
         );
         for r in rungs {
             println!(
-                "    {:>8} {:>10.1} {:>11} {:>11.4} {:>9.4}",
+                "    {:>8} {:>10.1} {:>14.1} {:>11} {:>11.4} {:>9.4}",
                 super::short(r.rtol),
                 r.wall_s * 1e3,
+                r.output_pass_s * 1e3,
                 r.evaluations,
                 r.rms_rel * 100.0,
                 r.max_rel * 100.0
@@ -385,9 +391,12 @@ fn run_peer(
             }
             let (max_rel, rms_rel) =
                 pointwise_errors(&acc[acc.len() - reference.len()..], reference);
+            let solve_s = summary["wall_time_s"].as_f64().unwrap_or(f64::NAN);
+            let output_pass_s = summary["output_pass_time_s"].as_f64().unwrap_or(f64::NAN);
             rungs.push(Rung {
                 rtol,
-                wall_s: summary["wall_time_s"].as_f64().unwrap_or(f64::NAN),
+                wall_s: solve_s + output_pass_s,
+                output_pass_s,
                 evaluations: summary["rhs_evaluations"].as_u64().unwrap_or(0),
                 max_rel,
                 rms_rel,
