@@ -25,6 +25,7 @@ mod peer_case;
 mod progress;
 mod run_dir;
 mod run_files;
+mod run_summary;
 mod stdout;
 mod timeseries;
 

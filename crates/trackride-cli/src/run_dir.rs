@@ -291,8 +291,13 @@ fn check_replaceable(target: &Path) -> Result<()> {
 /// directory survive the swap. The previous directory is left as it was: if the run dies
 /// before the swap, nothing is lost.
 fn carry_over(from: &Path, to: &Path) -> std::io::Result<()> {
-    // the files the run that made `from` wrote (none listed in a marker without a list)
-    let marker = fs::read_to_string(from.join(MARKER)).unwrap_or_default();
+    // the files the run that made `from` wrote (none listed in a marker without a list, or in
+    // one that is not a small text file)
+    let marker = trackride_study::input_file::read_text(
+        &from.join(MARKER),
+        trackride_study::input_file::MAX_TOML_BYTES,
+    )
+    .unwrap_or_default();
     let written: Vec<&str> = marker.lines().skip(1).collect();
     for entry in fs::read_dir(from)? {
         let entry = entry?;

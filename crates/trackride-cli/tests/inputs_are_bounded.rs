@@ -341,3 +341,67 @@ fn a_measured_profile_is_used_at_its_own_resolution_and_the_outputs_say_how() {
     let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(j["terrain"]["spacing_m"], 0.02);
 }
+
+/// `report` and `plot` read a run's files back within the inputs' limits: a truncated or
+/// oversized `summary.json`, a device or an oversized `timeseries.csv` fails, naming the file,
+/// and no page is written.
+#[test]
+fn a_run_directory_with_a_bad_summary_or_time_series_is_refused_naming_the_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let run = dir.join("run");
+    std::fs::create_dir(&run).unwrap();
+    let header = "t,bounce,driver_disp,bounce_acc,driver_acc\n";
+    std::fs::write(run.join("timeseries.csv"), header).unwrap();
+    let no_page = || assert!(!run.join("report.html").exists(), "a page was written");
+
+    // cut short while it was written
+    std::fs::write(
+        run.join("summary.json"),
+        "{\"statistics_from_s\": 2.0, \"inpu",
+    )
+    .unwrap();
+    fails_with(
+        &trackride(&["report", "run"], dir),
+        &["run/summary.json", "EOF while parsing"],
+    );
+    no_page();
+    fails_with(
+        &trackride(&["plot", "run/timeseries.csv"], dir),
+        &["run/summary.json", "EOF while parsing", "--skip-s"],
+    );
+
+    // a sparse 20 MiB summary: refused by its size, not read
+    let big = std::fs::File::create(run.join("summary.json")).unwrap();
+    big.set_len(20 << 20).unwrap();
+    fails_with(
+        &trackride(&["report", "run"], dir),
+        &["run/summary.json", "20 MiB, over the 16 MiB limit"],
+    );
+    no_page();
+    fails_with(
+        &trackride(&["plot", "run/timeseries.csv"], dir),
+        &["run/summary.json", "20 MiB, over the 16 MiB limit"],
+    );
+
+    // a good summary beside a device, then beside a sparse 5 GiB time series
+    std::fs::write(run.join("summary.json"), "{\"statistics_from_s\": 2.0}").unwrap();
+    std::fs::remove_file(run.join("timeseries.csv")).unwrap();
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink("/dev/zero", run.join("timeseries.csv")).unwrap();
+        fails_with(
+            &trackride(&["report", "run"], dir),
+            &["run/timeseries.csv", "not a regular file"],
+        );
+        no_page();
+        std::fs::remove_file(run.join("timeseries.csv")).unwrap();
+    }
+    let big = std::fs::File::create(run.join("timeseries.csv")).unwrap();
+    big.set_len(5 << 30).unwrap();
+    fails_with(
+        &trackride(&["report", "run"], dir),
+        &["run/timeseries.csv", "5 GiB, over the 4 GiB limit"],
+    );
+    no_page();
+}

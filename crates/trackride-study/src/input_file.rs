@@ -9,7 +9,11 @@ use std::path::Path;
 
 /// Largest TOML input (vehicle, scenario, study, calibration): far above any real one (a few kB).
 pub const MAX_TOML_BYTES: u64 = 16 << 20;
-/// Largest CSV input (a measured profile, a time series to analyse).
+/// Largest JSON document read back (a run's `summary.json`, a study's `study.json`, a shard's
+/// record): the TOML inputs' limit, as these too are a few kB.
+pub const MAX_JSON_BYTES: u64 = MAX_TOML_BYTES;
+/// Largest CSV or JSON Lines input (a measured profile, a time series to analyse, a study's
+/// `results.jsonl`).
 pub const MAX_CSV_BYTES: u64 = 4 << 30;
 
 /// `limit` as a person reads it: "16 MiB", "4 GiB".
@@ -94,6 +98,7 @@ impl<R: Read> Read for Bounded<R> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::io::Write;
 
     #[test]
     fn devices_directories_and_large_files_are_refused() {
@@ -111,6 +116,30 @@ mod tests {
         assert!(e.to_string().contains("over the 1999 bytes limit"), "{e}");
         assert_eq!(read_bytes(&big, 2000).unwrap(), vec![b'#'; 2000]);
         assert_eq!(size_text(MAX_TOML_BYTES), "16 MiB");
+        assert_eq!(size_text(MAX_JSON_BYTES), "16 MiB");
         assert_eq!(size_text(MAX_CSV_BYTES), "4 GiB");
+    }
+
+    #[test]
+    fn a_file_that_grows_after_it_is_opened_stops_at_the_limit() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("growing.csv");
+        std::fs::write(&path, vec![b'1'; 100]).unwrap();
+        let mut reader = open(&path, 150).unwrap();
+        // within the limit when opened, over it when read
+        std::fs::OpenOptions::new()
+            .append(true)
+            .open(&path)
+            .unwrap()
+            .write_all(&[b'2'; 100])
+            .unwrap();
+        let mut got = Vec::new();
+        let e = reader.read_to_end(&mut got).unwrap_err();
+        assert!(e.to_string().contains("over the 150 bytes limit"), "{e}");
+        assert!(
+            got.len() <= 151,
+            "read {} bytes past a 150-byte limit",
+            got.len()
+        );
     }
 }

@@ -101,13 +101,15 @@ impl StudyLayout {
         crate::store::write_atomic(&path, text.as_bytes())
     }
 
-    /// Read `study.json` from `dir`.
+    /// Read `study.json` from `dir` (a regular file within `input_file::MAX_JSON_BYTES`).
     pub fn read(dir: &Path) -> Result<StudyLayout, StudyError> {
         let path = dir.join(FILE);
-        let text = std::fs::read_to_string(&path).map_err(|source| StudyError::Read {
-            path: path.clone(),
-            source,
-        })?;
+        let text = crate::input_file::read_text(&path, crate::input_file::MAX_JSON_BYTES).map_err(
+            |source| StudyError::Read {
+                path: path.clone(),
+                source,
+            },
+        )?;
         serde_json::from_str(&text).map_err(|e| StudyError::Parse {
             path,
             reason: e.to_string(),

@@ -117,7 +117,7 @@ pub fn write_record(dir: &Path, study: &Study, shard: Shard) -> Result<(), Study
 
 fn read_record(dir: &Path) -> Result<ShardRecord, StudyError> {
     let path = dir.join(FILE);
-    let text = std::fs::read_to_string(&path).map_err(|e| {
+    let text = crate::input_file::read_text(&path, crate::input_file::MAX_JSON_BYTES).map_err(|e| {
         let reason = if e.kind() == std::io::ErrorKind::NotFound {
             format!(
                 "no {FILE}: not a finished shard (the directory of `trackride sweep --shard i/N`, written when its last run is done)"

@@ -132,10 +132,11 @@ impl Store {
         let jsonl_path = dir.join(JSONL);
         let mut rows: Vec<Row> = Vec::new();
         if jsonl_path.exists() {
-            let f = File::open(&jsonl_path).map_err(|source| StudyError::Read {
-                path: jsonl_path.clone(),
-                source,
-            })?;
+            let f = crate::input_file::open(&jsonl_path, crate::input_file::MAX_CSV_BYTES)
+                .map_err(|source| StudyError::Read {
+                    path: jsonl_path.clone(),
+                    source,
+                })?;
             for line in BufReader::new(f).lines() {
                 let line = line.map_err(|source| StudyError::Read {
                     path: jsonl_path.clone(),
@@ -368,13 +369,16 @@ fn tmp_path(path: &Path) -> PathBuf {
 }
 
 /// The rows of a finished study's `results.jsonl` in `dir`, as stored (in case, seed order once
-/// the study completed); a line that does not parse is skipped, as [`Store::open`] does.
+/// the study completed); a line that does not parse is skipped, as [`Store::open`] does. The
+/// file is read within `input_file::MAX_CSV_BYTES`.
 pub fn read_rows(dir: &Path) -> Result<Vec<Row>, StudyError> {
     let path = dir.join(JSONL);
-    let text = std::fs::read_to_string(&path).map_err(|source| StudyError::Read {
-        path: path.clone(),
-        source,
-    })?;
+    let text = crate::input_file::read_text(&path, crate::input_file::MAX_CSV_BYTES).map_err(
+        |source| StudyError::Read {
+            path: path.clone(),
+            source,
+        },
+    )?;
     Ok(text
         .lines()
         .filter_map(|l| serde_json::from_str::<Row>(l).ok())

@@ -1,8 +1,10 @@
 //! `trackride plot DIR/timeseries.csv`: the charts of a run, from its files.
 
 use crate::charts;
+use crate::run_summary;
 use anyhow::{Result, anyhow};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use trackride_study::input_file;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -20,7 +22,6 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let (c, speed_pitch) = charts::read_csv(&a.timeseries)?;
     let dir = a
         .timeseries
         .parent()
@@ -29,12 +30,9 @@ pub fn run(a: Args) -> Result<()> {
     let skip = match a.skip_s {
         Some(s) if s.is_finite() && s >= 0.0 => s,
         Some(s) => return Err(anyhow!("--skip-s: must be a non-negative number, got {s}")),
-        None => std::fs::read_to_string(dir.join("summary.json"))
-            .ok()
-            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-            .and_then(|v| v["statistics_from_s"].as_f64())
-            .unwrap_or(0.0),
+        None => summary_start(&dir)?,
     };
+    let (c, speed_pitch) = charts::read_csv(&a.timeseries)?;
     let dt = (c.t_s[c.t_s.len() - 1] - c.t_s[0]) / (c.t_s.len() - 1) as f64;
     let out = a.out.unwrap_or(dir.clone());
     std::fs::create_dir_all(&out).map_err(|e| anyhow!("cannot create {}: {e}", out.display()))?;
@@ -51,4 +49,16 @@ pub fn run(a: Args) -> Result<()> {
         println!("wrote {}", f.display());
     }
     Ok(())
+}
+
+/// `statistics_from_s` of the `summary.json` in `dir`, 0 without one; a summary that is
+/// there but cannot be read (a device, too large, not JSON, no start time) fails, naming it.
+fn summary_start(dir: &Path) -> Result<f64> {
+    let path = dir.join("summary.json");
+    if matches!(path.try_exists(), Ok(false)) {
+        return Ok(0.0);
+    }
+    run_summary::read(&path, &path, input_file::MAX_JSON_BYTES)
+        .and_then(|summary| run_summary::statistics_from_s(&summary, &path))
+        .map_err(|e| anyhow!("{e:#} (or give the start with --skip-s)"))
 }
