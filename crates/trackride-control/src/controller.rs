@@ -131,10 +131,7 @@ impl Controller for StationController {
             let v = if reads {
                 g.velocities(y, self.dof, k)
             } else {
-                StationVelocities {
-                    hull_m_s: 0.0,
-                    wheel_m_s: 0.0,
-                }
+                StationVelocities::default()
             };
             demand[k] = self.clipped(self.law.demand(k, y, &v));
             if switching {

@@ -101,7 +101,7 @@ pub struct StationGeometry {
 }
 
 /// The velocities a controller sees at one station (MODEL.md §10), m/s, up positive.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StationVelocities {
     /// v_s: the hull at the wheel, Ẋ - D θ̇ + b ϕ̇ + C ψ̇ θ.
     pub hull_m_s: f64,

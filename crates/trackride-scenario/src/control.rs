@@ -28,12 +28,62 @@ pub enum LawKind {
 impl LawKind {
     /// The name a scenario file gives the law (`"on-off-skyhook"`).
     pub fn name(self) -> &'static str {
-        law_name(self)
+        match self {
+            LawKind::Passive => "passive",
+            LawKind::Skyhook => "skyhook",
+            LawKind::Groundhook => "groundhook",
+            LawKind::Hybrid => "hybrid",
+            LawKind::OnOffSkyhook => "on-off-skyhook",
+            LawKind::ActiveSkyhook => "active-skyhook",
+            LawKind::Lqr => "lqr",
+        }
     }
 
     /// The `[control]` keys the law takes (the others are reported as `ignored_keys`).
     pub fn keys(self) -> &'static [&'static str] {
-        keys_of(self)
+        match self {
+            LawKind::Passive => &[],
+            LawKind::Skyhook => &[
+                "c_sky_n_s_per_m",
+                "c_min_n_s_per_m",
+                "c_max_n_s_per_m",
+                "lag_s",
+                "update_rate_hz",
+            ],
+            LawKind::Groundhook => &[
+                "c_ground_n_s_per_m",
+                "c_min_n_s_per_m",
+                "c_max_n_s_per_m",
+                "lag_s",
+                "update_rate_hz",
+            ],
+            LawKind::Hybrid => &[
+                "hybrid_sigma",
+                "c_sky_n_s_per_m",
+                "c_ground_n_s_per_m",
+                "c_min_n_s_per_m",
+                "c_max_n_s_per_m",
+                "lag_s",
+                "update_rate_hz",
+            ],
+            LawKind::OnOffSkyhook => &[
+                "c_min_n_s_per_m",
+                "c_max_n_s_per_m",
+                "lag_s",
+                "update_rate_hz",
+            ],
+            LawKind::ActiveSkyhook => {
+                &["c_sky_n_s_per_m", "force_max_n", "lag_s", "update_rate_hz"]
+            }
+            LawKind::Lqr => &[
+                "force_max_n",
+                "lag_s",
+                "update_rate_hz",
+                "lqr_weight_driver_acc",
+                "lqr_weight_travel",
+                "lqr_weight_force",
+            ],
+        }
     }
 }
 
@@ -121,51 +171,6 @@ pub struct Control {
     pub ignored_keys: Vec<&'static str>,
 }
 
-/// The keys each law takes.
-fn keys_of(law: LawKind) -> &'static [&'static str] {
-    match law {
-        LawKind::Passive => &[],
-        LawKind::Skyhook => &[
-            "c_sky_n_s_per_m",
-            "c_min_n_s_per_m",
-            "c_max_n_s_per_m",
-            "lag_s",
-            "update_rate_hz",
-        ],
-        LawKind::Groundhook => &[
-            "c_ground_n_s_per_m",
-            "c_min_n_s_per_m",
-            "c_max_n_s_per_m",
-            "lag_s",
-            "update_rate_hz",
-        ],
-        LawKind::Hybrid => &[
-            "hybrid_sigma",
-            "c_sky_n_s_per_m",
-            "c_ground_n_s_per_m",
-            "c_min_n_s_per_m",
-            "c_max_n_s_per_m",
-            "lag_s",
-            "update_rate_hz",
-        ],
-        LawKind::OnOffSkyhook => &[
-            "c_min_n_s_per_m",
-            "c_max_n_s_per_m",
-            "lag_s",
-            "update_rate_hz",
-        ],
-        LawKind::ActiveSkyhook => &["c_sky_n_s_per_m", "force_max_n", "lag_s", "update_rate_hz"],
-        LawKind::Lqr => &[
-            "force_max_n",
-            "lag_s",
-            "update_rate_hz",
-            "lqr_weight_driver_acc",
-            "lqr_weight_travel",
-            "lqr_weight_force",
-        ],
-    }
-}
-
 /// Keys a law needs.
 fn required_of(law: LawKind) -> &'static [&'static str] {
     match law {
@@ -208,7 +213,7 @@ impl ControlSpec {
 
     pub fn validate(&self) -> Result<Control, SpecError> {
         let law = self.law;
-        let allowed = keys_of(law);
+        let allowed = law.keys();
         let mut ignored_keys = Vec::new();
         for (name, value) in self.values() {
             let Some(x) = value else { continue };
@@ -231,7 +236,7 @@ impl ControlSpec {
             if self.values().iter().any(|(n, v)| n == name && v.is_none()) {
                 return Err(SpecError::new(
                     key(name),
-                    format!("missing: the law `{}` needs it", law_name(law)),
+                    format!("missing: the law `{}` needs it", law.name()),
                 ));
             }
         }
@@ -289,18 +294,6 @@ impl ControlSpec {
 
 fn in_range(key: &str, range: Range, x: f64) -> Result<f64, SpecError> {
     range.check(x).map_err(|reason| SpecError::new(key, reason))
-}
-
-fn law_name(law: LawKind) -> &'static str {
-    match law {
-        LawKind::Passive => "passive",
-        LawKind::Skyhook => "skyhook",
-        LawKind::Groundhook => "groundhook",
-        LawKind::Hybrid => "hybrid",
-        LawKind::OnOffSkyhook => "on-off-skyhook",
-        LawKind::ActiveSkyhook => "active-skyhook",
-        LawKind::Lqr => "lqr",
-    }
 }
 
 /// Why a control table could not be built for a vehicle.
