@@ -6,6 +6,7 @@ mod common;
 
 use common::{examples, trackride};
 use std::path::{Path, PathBuf};
+use std::process::Output;
 
 fn study(dir: &Path, laws: &str) -> PathBuf {
     let path = dir.join("study.toml");
@@ -21,6 +22,19 @@ fn study(dir: &Path, laws: &str) -> PathBuf {
     path
 }
 
+/// `trackride control-study FILE --out OUT`, run in `dir`.
+fn control_study(file: &Path, out: &Path, dir: &Path) -> Output {
+    trackride(
+        &[
+            "control-study",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        dir,
+    )
+}
+
 #[test]
 fn a_tiny_study_writes_its_outputs_and_prints_its_table() {
     let tmp = tempfile::tempdir().unwrap();
@@ -31,15 +45,7 @@ fn a_tiny_study_writes_its_outputs_and_prints_its_table() {
          min = 6e3\nmax = 4e4\n",
     );
     let out = tmp.path().join("out");
-    let o = trackride(
-        &[
-            "control-study",
-            file.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ],
-        tmp.path(),
-    );
+    let o = control_study(&file, &out, tmp.path());
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
     let stdout = String::from_utf8_lossy(&o.stdout);
@@ -100,15 +106,7 @@ fn a_bad_study_fails_with_the_key_and_writes_nothing() {
     ] {
         let file = study(tmp.path(), laws);
         let out = tmp.path().join("bad-out");
-        let o = trackride(
-            &[
-                "control-study",
-                file.to_str().unwrap(),
-                "--out",
-                out.to_str().unwrap(),
-            ],
-            tmp.path(),
-        );
+        let o = control_study(&file, &out, tmp.path());
         let e = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(1), "{e}");
         assert!(!e.contains("panicked"), "{e}");

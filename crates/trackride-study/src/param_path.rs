@@ -2,6 +2,7 @@
 //! (`speed_kmh`, `terrain.class`, `suspension.charging_pressure_bar`), and setting it in a
 //! parsed file before that file is deserialised, so every key the files accept can be varied.
 
+use crate::key_suggestion::nearest;
 use serde::de::DeserializeOwned;
 use std::fmt;
 use std::sync::OnceLock;
@@ -76,12 +77,17 @@ impl ParamPath {
             first if has(scenario_keys(), first) => (FileKind::Scenario, keys),
             first if has(vehicle_keys(), first) => (FileKind::Vehicle, keys),
             first => {
-                let all: Vec<&String> = scenario_keys().iter().chain(vehicle_keys()).collect();
                 return Err(format!(
                     "unknown parameter path `{text}`: `{first}` is neither a scenario key ({}) nor a vehicle key ({}){}",
                     scenario_keys().join(", "),
                     vehicle_keys().join(", "),
-                    did_you_mean(first, &all)
+                    nearest(
+                        first,
+                        scenario_keys()
+                            .iter()
+                            .chain(vehicle_keys())
+                            .map(String::as_str)
+                    )
                 ));
             }
         };
@@ -93,7 +99,7 @@ impl ParamPath {
             return Err(format!(
                 "unknown parameter path `{text}`: the {file} file has no key `{}`{}",
                 keys[0],
-                did_you_mean(&keys[0], &top.iter().collect::<Vec<_>>())
+                nearest(&keys[0], top.iter().map(String::as_str))
             ));
         }
         Ok(ParamPath { file, keys })
@@ -161,11 +167,6 @@ impl fmt::Display for ParamPath {
             f.write_str(&joined)
         }
     }
-}
-
-/// " (did you mean `x`?)" for the candidate nearest `got`, when one is near.
-fn did_you_mean(got: &str, candidates: &[&String]) -> String {
-    crate::key_suggestion::nearest(got, candidates.iter().map(|c| c.as_str()))
 }
 
 fn has(keys: &[String], key: &str) -> bool {

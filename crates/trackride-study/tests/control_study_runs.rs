@@ -257,11 +257,29 @@ fn bad_study_files_name_the_file_the_key_and_the_reason() {
     }
 }
 
+/// The error of loading `name` in `dir`: a one-road, one-seed study on the M113 case whose
+/// speed line is `speeds`, with `body` after it.
+fn refusal(dir: &Path, name: &str, speeds: &str, body: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(
+        &path,
+        format!(
+            "scenario = {:?}\n{speeds}\nroads = [\"C\"]\nseeds = [1]\n{body}",
+            examples().join("m113-case.toml")
+        ),
+    )
+    .unwrap();
+    ControlStudy::load(&path, &read_file, DEFAULT_MAX_RUNS)
+        .err()
+        .unwrap()
+        .to_string()
+}
+
 #[test]
 fn set_keys_the_study_owns_and_unknown_keys_are_refused() {
     let law = "[[law]]\ncontrol = { law = \"on-off-skyhook\", c_min_n_s_per_m = 2e3, c_max_n_s_per_m = 3e4 }\n";
     let tmp = tempfile::tempdir().unwrap();
-    for (body, key, reason) in [
+    for (set, key, reason) in [
         ("[set]\nspeed_kmh = 30.0\n", "set.speed_kmh", "speeds_kmh"),
         (
             "[set]\n\"control.law\" = \"skyhook\"\n",
@@ -269,34 +287,15 @@ fn set_keys_the_study_owns_and_unknown_keys_are_refused() {
             "control table",
         ),
     ] {
-        let path = tmp.path().join("set.toml");
-        std::fs::write(
-            &path,
-            format!(
-                "scenario = {:?}\nspeeds_kmh = [20.0]\nroads = [\"C\"]\nseeds = [1]\n{body}{law}",
-                examples().join("m113-case.toml")
-            ),
-        )
-        .unwrap();
-        let e = ControlStudy::load(&path, &read_file, DEFAULT_MAX_RUNS)
-            .err()
-            .unwrap()
-            .to_string();
+        let e = refusal(
+            tmp.path(),
+            "set.toml",
+            "speeds_kmh = [20.0]",
+            &format!("{set}{law}"),
+        );
         assert!(e.contains(&format!("`{key}`")) && e.contains(reason), "{e}");
     }
-    let path = tmp.path().join("typo.toml");
-    std::fs::write(
-        &path,
-        format!(
-            "scenario = {:?}\nspeed_kmh = [20.0]\nroads = [\"C\"]\nseeds = [1]\n{law}",
-            examples().join("m113-case.toml")
-        ),
-    )
-    .unwrap();
-    let e = ControlStudy::load(&path, &read_file, DEFAULT_MAX_RUNS)
-        .err()
-        .unwrap()
-        .to_string();
+    let e = refusal(tmp.path(), "typo.toml", "speed_kmh = [20.0]", law);
     assert!(
         e.contains("typo.toml") && e.contains("line 2") && e.contains("speeds_kmh"),
         "{e}"

@@ -4,7 +4,7 @@
 use super::ControlStudyResults;
 use super::charts::chart_specs;
 use super::evaluation::METRICS;
-use super::table::{OverallRow, TableRow, four_places};
+use super::table::{OverallRow, TableRow, finite, four_places};
 use super::tuning::EXCESS_CONTACT_PENALTY_M_S2;
 use crate::error::StudyError;
 use crate::nelder_mead::StopReason;
@@ -100,10 +100,6 @@ struct Report<'a> {
     rows: Vec<TableRow>,
     tunings: Vec<TuningReport>,
     warnings: &'a [String],
-}
-
-fn finite(x: f64) -> Option<f64> {
-    x.is_finite().then_some(x)
 }
 
 fn write_err(path: &Path, e: impl std::fmt::Display) -> StudyError {

@@ -47,7 +47,8 @@ pub(crate) fn four_places(x: f64) -> String {
     finite(x).map_or("–".into(), |v| format!("{v:.4}"))
 }
 
-fn finite(x: f64) -> Option<f64> {
+/// `x` when it is finite, else `None` (a null in the CSV and JSON outputs).
+pub(crate) fn finite(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
