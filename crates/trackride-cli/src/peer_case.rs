@@ -6,8 +6,6 @@ use anyhow::{Result, anyhow};
 use serde_json::{Value, json};
 use trackride_core::Prepared;
 use trackride_core::suspension::{Damper, Kinematics, Spring};
-use trackride_core::vehicle::Side;
-use trackride_terrain::Track;
 
 /// The peer's case for `p` driven at `speed_m_s` for `duration_s`, sampled at `rate_hz`. The
 /// peer models hydro-gas units with a symmetric piston damper on the unit's own piston;
@@ -38,18 +36,10 @@ pub fn peer_case(p: &Prepared, speed_m_s: f64, duration_s: f64, rate_hz: f64) ->
         let (Some(gas), Some(gauge)) = (st.gas, st.gas_gauge_pressure_pa) else {
             return Err(refuse("no static gas state"));
         };
-        let side = |x: Side| match x {
-            Side::Left => "left",
-            Side::Right => "right",
-        };
-        let track = match p.path.track[k] {
-            Track::Left => "left",
-            Track::Right => "right",
-        };
         stations.push(json!({
-            "side": side(s.id.side),
+            "side": s.id.side,
             "index": s.id.number,
-            "track": track,
+            "track": p.path.track[k].to_string(),
             "delay_m": p.path.delay_m[k],
             "lateral_offset_m": s.lateral_offset_m,
             "pivot_from_rear_m": s.pivot_from_rear_m,

@@ -98,12 +98,7 @@ pub fn vehicle(path: &Path) -> Result<(Input, Vehicle)> {
 /// A vehicle from a file or a table, with `assignments` (vehicle keys) set in it first.
 pub fn vehicle_from(source: &Source, assignments: &[(ParamPath, toml::Value)]) -> Result<Vehicle> {
     let sets = of_file(assignments, FileKind::Vehicle);
-    if let (Source::File(path), true) = (source, sets.is_empty()) {
-        return vehicle(path).map(|(_, v)| v);
-    }
-    let (spec, input): (VehicleSpec, _) = parse_with(source, &sets)?;
-    spec.validate()
-        .map_err(|e| source.spec_error(input.as_ref(), &e))
+    validated(source, &sets, |spec: VehicleSpec| spec.validate())
 }
 
 pub fn prepare(path: &Path, vehicle: Vehicle) -> Result<Prepared> {
@@ -279,6 +274,21 @@ fn parse_with<T: DeserializeOwned>(
     Ok((spec, input))
 }
 
+/// The document of `source` with `sets` applied, validated by `validate`. A file without
+/// assignments is parsed from its text, so an error names its line and column.
+fn validated<S: DeserializeOwned, T>(
+    source: &Source,
+    sets: &[&(ParamPath, toml::Value)],
+    validate: impl FnOnce(S) -> Result<T, SpecError>,
+) -> Result<T> {
+    if let (Source::File(path), true) = (source, sets.is_empty()) {
+        let input = read_input(path)?;
+        return validate(input.parse_toml()?).map_err(|e| input.spec_error(&e));
+    }
+    let (spec, input) = parse_with(source, sets)?;
+    validate(spec).map_err(|e| source.spec_error(input.as_ref(), &e))
+}
+
 /// A scenario with everything it refers to, loaded and validated: from `source`, its vehicle
 /// from `vehicle` when given (else the file the scenario names, relative to it), with
 /// `assignments` (scenario and vehicle keys by their dotted paths) set first.
@@ -289,18 +299,7 @@ pub fn scenario_from(
 ) -> Result<Loaded> {
     let sets = of_file(assignments, FileKind::Scenario);
     let name = source.name();
-    let scenario = match (source, sets.is_empty()) {
-        (Source::File(path), true) => {
-            let input = read_input(path)?;
-            let spec: ScenarioSpec = input.parse_toml()?;
-            spec.validate().map_err(|e| input.spec_error(&e))?
-        }
-        _ => {
-            let (spec, input): (ScenarioSpec, _) = parse_with(source, &sets)?;
-            spec.validate()
-                .map_err(|e| source.spec_error(input.as_ref(), &e))?
-        }
-    };
+    let mut scenario = validated(source, &sets, |spec: ScenarioSpec| spec.validate())?;
     let named = NamedFiles::of(&source.dir(), &scenario);
     let (vehicle_path, vehicle) = match vehicle {
         Some(v) => (v.name(), vehicle_from(v, assignments)?),
@@ -311,7 +310,6 @@ pub fn scenario_from(
         }
     };
     let survey = named.terrain.as_deref().map(measured_survey).transpose()?;
-    let mut scenario = scenario;
     if let Some(file) = &named.speed {
         scenario
             .set_speed_profile(speed_profile(file)?)

@@ -119,16 +119,17 @@ fn write_report_of_run(
         &ts_shown.display().to_string(),
         from_s,
     )?;
-    let terrain = match terrain {
-        Some(f) => Some(read_terrain_record(
-            std::io::BufReader::new(f),
-            &terrain_shown.display().to_string(),
-            summary["inputs"]["terrain"]["ramp_m"]
-                .as_f64()
-                .unwrap_or(0.0),
-        )?),
-        None => None,
-    };
+    let terrain = terrain
+        .map(|f| {
+            read_terrain_record(
+                std::io::BufReader::new(f),
+                &terrain_shown.display().to_string(),
+                summary["inputs"]["terrain"]["ramp_m"]
+                    .as_f64()
+                    .unwrap_or(0.0),
+            )
+        })
+        .transpose()?;
     let html = trackride_report::run_report(&RunReportInputs {
         summary,
         summary_source: &summary_shown.display().to_string(),
