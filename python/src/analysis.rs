@@ -133,12 +133,9 @@ pub fn terrain<'py>(
     assignments: Vec<(String, String)>,
     length_m: Option<f64>,
 ) -> PyResult<(f64, Vec<(&'static str, Bound<'py, PyArray1<f64>>)>)> {
-    let scenario =
-        sources::source(scenario_path, scenario_json, sources::SCENARIO_DICT).map_err(to_py)?;
-    let vehicle = match (vehicle_path, vehicle_json) {
-        (None, None) => None,
-        (p, j) => Some(vehicle_source(p, j)?),
-    };
+    let (scenario, vehicle) =
+        sources::scenario_and_vehicle(scenario_path, scenario_json, vehicle_path, vehicle_json)
+            .map_err(to_py)?;
     let (spacing, columns) = py
         .detach(move || -> Result<(f64, Vec<(&'static str, Vec<f64>)>)> {
             let sets = sources::assignments(assignments)?;

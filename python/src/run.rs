@@ -147,12 +147,9 @@ pub fn simulate<'py>(
     model: Option<String>,
     keep_series: bool,
 ) -> PyResult<(String, Vec<String>, Vec<Bound<'py, PyArray1<f64>>>, f64)> {
-    let scenario =
-        sources::source(scenario_path, scenario_json, sources::SCENARIO_DICT).map_err(to_py)?;
-    let vehicle = match (vehicle_path, vehicle_json) {
-        (None, None) => None,
-        (p, j) => Some(sources::source(p, j, sources::VEHICLE_DICT).map_err(to_py)?),
-    };
+    let (scenario, vehicle) =
+        sources::scenario_and_vehicle(scenario_path, scenario_json, vehicle_path, vehicle_json)
+            .map_err(to_py)?;
     let options = Options {
         terrain_file,
         envelope,

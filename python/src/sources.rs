@@ -33,6 +33,21 @@ pub fn source(path: Option<String>, json: Option<String>, label: &str) -> Result
     }
 }
 
+/// A scenario and, when either part is given, the vehicle that replaces the one it names.
+pub fn scenario_and_vehicle(
+    scenario_path: Option<String>,
+    scenario_json: Option<String>,
+    vehicle_path: Option<String>,
+    vehicle_json: Option<String>,
+) -> Result<(Source, Option<Source>)> {
+    let scenario = source(scenario_path, scenario_json, SCENARIO_DICT)?;
+    let vehicle = match (vehicle_path, vehicle_json) {
+        (None, None) => None,
+        (p, j) => Some(source(p, j, VEHICLE_DICT)?),
+    };
+    Ok((scenario, vehicle))
+}
+
 /// Parsed dotted-key assignments; an unknown path says which keys there are and the nearest.
 pub fn assignments(pairs: Vec<(String, String)>) -> Result<Vec<(ParamPath, toml::Value)>> {
     pairs

@@ -83,12 +83,9 @@ impl PySimulator {
         vehicle_json: Option<String>,
         assignments: Vec<(String, String)>,
     ) -> PyResult<PySimulator> {
-        let scenario =
-            sources::source(scenario_path, scenario_json, sources::SCENARIO_DICT).map_err(to_py)?;
-        let vehicle = match (vehicle_path, vehicle_json) {
-            (None, None) => None,
-            (p, j) => Some(sources::source(p, j, sources::VEHICLE_DICT).map_err(to_py)?),
-        };
+        let (scenario, vehicle) =
+            sources::scenario_and_vehicle(scenario_path, scenario_json, vehicle_path, vehicle_json)
+                .map_err(to_py)?;
         py.detach(move || -> anyhow::Result<PySimulator> {
             let assignments = sources::assignments(assignments)?;
             let loaded = loading::scenario_from(&scenario, vehicle.as_ref(), &assignments)?;
@@ -123,11 +120,7 @@ impl PySimulator {
         speed_m_s: f64,
         ground_m: Option<PyReadonlyArray1<'py, f64>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let ground: Option<Vec<f64>> = ground_m.as_ref().map(|a| {
-            a.as_slice()
-                .map(<[f64]>::to_vec)
-                .unwrap_or_else(|_| a.as_array().iter().copied().collect())
-        });
+        let ground: Option<Vec<f64>> = ground_m.as_ref().map(|a| a.as_array().to_vec());
         let inner = &self.inner;
         let out = py.detach(move || -> Result<StepOutputs, StepError> {
             let mut sim = inner.lock().unwrap_or_else(|p| p.into_inner());

@@ -192,9 +192,11 @@ impl StudySession {
     /// Positions in the (case, seed) list of the runs not yet stored, in order.
     fn todo(&self) -> PyResult<Vec<usize>> {
         let store = self.store().map_err(to_py)?;
-        let n = self.study.seeds.len();
-        Ok((0..self.study.run_count())
-            .filter(|&k| !store.has(&self.study.cases[k / n].key, self.study.seeds[k % n]))
+        Ok(trackride_study::sweep::runs(&self.study, None)
+            .into_iter()
+            .enumerate()
+            .filter(|(_, (case, seed))| !store.has(&case.key, *seed))
+            .map(|(k, _)| k)
             .collect())
     }
 

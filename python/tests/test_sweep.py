@@ -76,7 +76,8 @@ def test_a_killed_dask_sweep_resumes_without_duplicates(reference, tmp_path, clu
     try:
         code = p.wait(timeout=120)
     finally:
-        # the cluster's worker processes went with their parent's session
+        # the client ran in a process group of its own (start_new_session): its
+        # LocalCluster's worker processes may outlive its SIGKILL: end the whole group
         try:
             os.killpg(p.pid, signal.SIGKILL)
         except ProcessLookupError:

@@ -77,7 +77,7 @@ class Run:
             import pandas as pd
         except ImportError:
             raise ImportError("Run.to_pandas needs pandas: pip install pandas") from None
-        return pd.DataFrame({k: v for k, v in self.series.items()}, columns=self.columns)
+        return pd.DataFrame(self.series, columns=self.columns)
 
     def __repr__(self) -> str:
         s = self.summary
@@ -220,7 +220,7 @@ def terrain(
     _, columns = _core.terrain(
         sp, sj, vp, vj, _split_overrides(overrides, dotted), _inputs.number(length_m, "length_m")
     )
-    return {name: array for name, array in columns}
+    return dict(columns)
 
 
 def sweep(
