@@ -342,18 +342,35 @@ impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<
         }
     }
 
+    /// The output sample at `t` of state `y`, evaluated in `w` (the held ground and the
+    /// sampling controller's held demands taken from the system's own workspace), which the
+    /// sample borrows; the system's workspace keeps its last stage.
     #[inline(always)]
-    fn road_at(&mut self, t: f64) {
-        if let Ground::Profile {
-            profile,
-            track,
-            delay_m,
-        } = &self.ground
-        {
-            let s = self.motion.distance_at(t);
-            let at_m: [f64; N] = std::array::from_fn(|k| s - delay_m[k]);
-            profile.heights(track, &at_m, &mut self.work.heights);
+    pub(crate) fn sample_in<'s>(
+        &self,
+        w: &'s mut Workspace<N, D>,
+        t: f64,
+        y: &'s [f64; T],
+        dy: &mut [f64; T],
+    ) -> Result<Sample<'s>, SimulationError> {
+        if matches!(self.ground, Ground::Held) {
+            w.heights = self.work.heights;
         }
+        w.demand = self.work.demand;
+        let (model, controller) = (self.model, self.controller);
+        evaluate::<N, D, S, T>(
+            model,
+            controller,
+            &self.ground,
+            &self.motion,
+            self.update_rate_hz,
+            w,
+            t,
+            y,
+            dy,
+        )
+        .map_err(|e| self.error(IntegrationError::System(e)))?;
+        Ok(w.sample(self.model, &self.motion, t, &y[..S]))
     }
 
     pub(crate) fn sample<'s>(&'s self, t: f64, y: &'s [f64; T]) -> Sample<'s> {
@@ -391,31 +408,76 @@ impl<const N: usize, const D: usize, const S: usize, const T: usize> OdeSystem<T
     type Error = Exhausted;
     #[inline(always)]
     fn rhs(&mut self, t: f64, y: &[f64; T], dy: &mut [f64; T]) -> Result<(), Exhausted> {
-        self.road_at(t);
-        let (vehicle, own) = y.split_at(S);
-        let w = &mut *self.work;
-        let mut input = Excitation::road(&w.heights);
-        input.longitudinal_acc_m_s2 = self.motion.acc_m_s2;
-        if let Some(c) = self.controller {
-            w.actuation.switches = match self.update_rate_hz {
-                Some(_) => 0,
-                None => c.demand(t, vehicle, &mut w.demand),
-            };
-            c.apply(&w.demand, own, &mut w.actuation, &mut dy[S..]);
-            input.actuation = Some(&w.actuation);
-        }
-        self.model
-            .accelerations(vehicle, &input, &mut w.qdd, &mut w.stations)
-            .map_err(|what| Exhausted { t, what })?;
-        dy[..D].copy_from_slice(&y[D..S]);
-        dy[D..S].copy_from_slice(&w.qdd);
-        Ok(())
+        let Driven {
+            model,
+            controller,
+            ground,
+            motion,
+            work,
+            update_rate_hz,
+        } = self;
+        evaluate::<N, D, S, T>(
+            *model,
+            *controller,
+            ground,
+            motion,
+            *update_rate_hz,
+            work,
+            t,
+            y,
+            dy,
+        )
     }
     /// Three bits per station (lifted off, on the rebound stop, on the bump stop) and the
     /// controller's switches above them.
     fn regime(&self) -> u128 {
         self.work.stations.regime() | (self.work.actuation.switches as u128) << 72
     }
+}
+
+/// f(t, y) on `ground` under `motion` and `controller`, its outputs (terrain, q̈, station
+/// records, commands) written into `w`: the system's own workspace for the integrator's
+/// stages, another for the output samples inside a step.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn evaluate<const N: usize, const D: usize, const S: usize, const T: usize>(
+    model: &dyn Formulation,
+    controller: Option<&dyn Controller>,
+    ground: &Ground<'_, N>,
+    motion: &Stretch,
+    update_rate_hz: Option<f64>,
+    w: &mut Workspace<N, D>,
+    t: f64,
+    y: &[f64; T],
+    dy: &mut [f64; T],
+) -> Result<(), Exhausted> {
+    if let Ground::Profile {
+        profile,
+        track,
+        delay_m,
+    } = ground
+    {
+        let s = motion.distance_at(t);
+        let at_m: [f64; N] = std::array::from_fn(|k| s - delay_m[k]);
+        profile.heights(track, &at_m, &mut w.heights);
+    }
+    let (vehicle, own) = y.split_at(S);
+    let mut input = Excitation::road(&w.heights);
+    input.longitudinal_acc_m_s2 = motion.acc_m_s2;
+    if let Some(c) = controller {
+        w.actuation.switches = match update_rate_hz {
+            Some(_) => 0,
+            None => c.demand(t, vehicle, &mut w.demand),
+        };
+        c.apply(&w.demand, own, &mut w.actuation, &mut dy[S..]);
+        input.actuation = Some(&w.actuation);
+    }
+    model
+        .accelerations(vehicle, &input, &mut w.qdd, &mut w.stations)
+        .map_err(|what| Exhausted { t, what })?;
+    dy[..D].copy_from_slice(&y[D..S]);
+    dy[D..S].copy_from_slice(&w.qdd);
+    Ok(())
 }
 
 /// Name of state component `i` for error messages.
@@ -775,9 +837,11 @@ unsafe fn march_dense_avx2<
 }
 
 /// Free adaptive steps, not bounded by the output grid but ending where a stretch of the speed
-/// profile starts or a sampling controller updates; each output sample is the step's continuous extension at the output time,
-/// with the model evaluated there (one evaluation per sample that does not fall on a step end),
-/// so every output is the model's exact response to the interpolated state.
+/// profile starts, a sampling controller updates or the grid of the step limit passes
+/// (`Adaptive::grid_stop`); each output sample is the step's continuous extension at the
+/// output time, with the model evaluated there in a workspace of the samples' own, so the
+/// system keeps its last stage and a sample at a step end costs no evaluation. Every output
+/// is the model's exact response to the interpolated state.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T: usize>(
@@ -792,6 +856,7 @@ fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T:
 ) -> Result<IntegratorStats, SimulationError> {
     let t_stop = output_time_s(n_out, rate_hz);
     let (mut y_out, mut dy_out) = ([0.0; T], [0.0; T]);
+    let mut at_samples = Workspace::<N, D>::new();
     let mut sample_evaluations = 0;
     // a sampling controller's next update: steps end there
     let mut update = 1;
@@ -803,23 +868,20 @@ fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T:
         let stop = stretches
             .first()
             .map_or(t_stop, |s| s.start_s.min(t_stop))
-            .min(t_update);
+            .min(t_update)
+            .min(int.grid_stop(t));
         let t_new = int
             .step(sys, t, stop, &mut y, &mut dy)
             .map_err(|e| sys.error(e))?;
-        // the system still holds its outputs at (t_new, y) from the step's last stage
-        let mut holds_step_end = true;
         while next <= n_out {
             let t_out = output_time_s(next, rate_hz);
             if t_out >= t_new {
                 break;
             }
-            holds_step_end = false;
             int.interpolate(t_out, &mut y_out);
-            sys.rhs(t_out, &y_out, &mut dy_out)
-                .map_err(|e| sys.error(IntegrationError::System(e)))?;
+            let sample = sys.sample_in(&mut at_samples, t_out, &y_out, &mut dy_out)?;
+            observer.observe(&sample);
             sample_evaluations += 1;
-            observer.observe(&sys.sample(t_out, &y_out));
             next += 1;
         }
         if let Some((first, rest)) = stretches.split_first()
@@ -828,15 +890,10 @@ fn march_dense<P: Pair, const N: usize, const D: usize, const S: usize, const T:
             // the next stretch from here: its acceleration in the next step's first stage
             sys.enter(first, t_new, &y, &mut dy)?;
             sample_evaluations += 1;
-            holds_step_end = true;
             stretches = rest;
         }
+        // the system holds its outputs at (t_new, y): the step's last stage or the entry
         if next <= n_out && output_time_s(next, rate_hz) == t_new {
-            if !holds_step_end {
-                sys.rhs(t_new, &y, &mut dy_out)
-                    .map_err(|e| sys.error(IntegrationError::System(e)))?;
-                sample_evaluations += 1;
-            }
             observer.observe(&sys.sample(t_new, &y));
             next += 1;
         }
@@ -924,6 +981,74 @@ mod tests {
             "{}: the outputs differ",
             P::NAME
         );
+    }
+
+    /// Every sample with its time and the state it was taken at.
+    #[derive(Default)]
+    struct Taken(Vec<(f64, Vec<f64>, Vec<u64>)>);
+
+    impl Observer for Taken {
+        fn observe(&mut self, s: &Sample<'_>) {
+            let mut bits: Vec<u64> = s.accelerations.iter().map(|v| v.to_bits()).collect();
+            bits.extend(s.road_m.iter().map(|v| v.to_bits()));
+            bits.extend(s.stations.iter().map(|st| st.contact_force_n.to_bits()));
+            self.0.push((s.t_s, s.state.to_vec(), bits));
+        }
+    }
+
+    /// At the step limit the steps run on its grid, which the 500 Hz outputs share: a sample
+    /// at a step end costs no evaluation, and every sample, at a step end or inside a step,
+    /// is the model evaluated afresh at its time and state, bit for bit.
+    #[test]
+    fn samples_at_step_ends_are_free_and_exact() {
+        const N: usize = 14;
+        const D: usize = 17;
+        const S: usize = 34;
+        let vehicle = crate::vehicle::VehicleSpec::default().validate().unwrap();
+        let p = crate::Prepared::new(vehicle).unwrap();
+        // a gentle road: the steps sit at the limit
+        let z: Vec<f64> = (0..4000)
+            .map(|j| 0.01 * ((j as f64 * 0.05).sin() + (j as f64 * 0.013).cos() - 1.0))
+            .collect();
+        let profile = Profile::new(0.05, z.clone(), z).unwrap();
+        let ground = Ground::profile(&profile, &p.path);
+        let mut work = Workspace::<N, D>::new();
+        let mut sys =
+            Driven::<N, D, S, S>::new(&p.model, None, ground, Stretch::constant(8.0), &mut work);
+        let (y, mut dy) = ([0.0; S], [0.0; S]);
+        sys.rhs(0.0, &y, &mut dy).map_err(|_| ()).unwrap();
+        let int = Adaptive::<crate::integrate::Tsitouras, S>::new(AdaptiveParameters {
+            rtol: 5e-3,
+            atol: 5e-4,
+            max_step_s: 0.01,
+            ..AdaptiveParameters::default()
+        });
+        let mut taken = Taken::default();
+        let n_out = 2500;
+        let stats = march_dense(int, &mut sys, y, dy, &[], n_out, 500.0, &mut taken)
+            .map_err(|e| e.to_string())
+            .unwrap();
+        assert_eq!(taken.0.len() as u64, n_out);
+        assert!(
+            stats.output_evaluations < n_out * 85 / 100,
+            "step ends on the output grid: {stats:?}"
+        );
+        let mut fresh_work = Workspace::<N, D>::new();
+        let mut fresh = Driven::<N, D, S, S>::new(
+            &p.model,
+            None,
+            ground,
+            Stretch::constant(8.0),
+            &mut fresh_work,
+        );
+        for (t, state, bits) in &taken.0 {
+            let y: [f64; S] = state.as_slice().try_into().unwrap();
+            let mut dy = [0.0; S];
+            fresh.rhs(*t, &y, &mut dy).map_err(|_| ()).unwrap();
+            let mut again = Taken::default();
+            again.observe(&fresh.sample(*t, &y));
+            assert!(&again.0[0].2 == bits, "the sample at {t} s");
+        }
     }
 
     #[test]

@@ -1,6 +1,7 @@
-//! The paper's tank gives the results it gave before the model was generalised to any station
-//! count and unit kind (the values in golden/paper-cases.json, from the 7-station hydro-gas
-//! build): every summary value to 1e-9 relative, every count exactly, on the paper's cases A
+//! The paper's tank gives the results recorded in golden/paper-cases.json (a change of method
+//! that moves them is measured in docs/PERFORMANCE.md and regenerates the file from
+//! `trackride simulate` on the frozen copies): every summary value to 1e-9 relative, every
+//! count exactly, on the paper's cases A
 //! and B (the literal road, on which the tank flies), the calibrated cases A and B, and the
 //! calibrated case A through the multibody equations. The scenario and vehicle files are
 //! frozen copies in golden/, so that changes to the shipped examples do not move the check.

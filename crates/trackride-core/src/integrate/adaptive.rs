@@ -7,9 +7,14 @@
 use super::{IntegrationError, Integrator, IntegratorStats, OdeSystem, first_non_finite};
 
 /// Relative slack of a step that lands on a requested time: a step up to this much longer
-/// than proposed takes the remainder whole, and an event step of `event_step_s` so
-/// lengthened still counts as one (rejecting it would retry the same step forever).
+/// than proposed (or than the limit) takes the remainder whole, and an event step of
+/// `event_step_s` so lengthened still counts as one (rejecting it would retry the same step
+/// forever).
 const LANDING_SLACK: f64 = 1e-8;
+
+/// The largest fraction of a proposed step by which a free step is shortened or lengthened
+/// (never past the step limit) to land on a requested time or the grid of the step limit.
+const GRID_SNAP: f64 = 0.1;
 
 /// The coefficients of a 7-stage FSAL 5(4) pair: nodes `C`, the lower triangle `A` of rows
 /// 2-6, the fifth-order weights `B` (row 7 of A: the state at the step end, where stage 7 is
@@ -257,9 +262,9 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             return Ok(Attempt::Rejected);
         }
         let regime = sys.regime();
-        // a step of event_step_s lengthened to land on a requested time (LANDING_SLACK) is
-        // an event step
-        if self.regime != Some(regime) && h > p.event_step_s * (1.0 + LANDING_SLACK) {
+        // a step of event_step_s lengthened to land on a requested time (`longest_landing`)
+        // is an event step
+        if self.regime != Some(regime) && h > self.longest_landing(p.event_step_s) {
             return Ok(self.reject(p.event_step_s));
         }
         let [k2, k3, k4, k5, k6, k7] = &self.k;
@@ -319,7 +324,7 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             let proposed = self.h.min(p.max_step_s);
             // the last step takes the rest; the one before it shares the rest with it rather
             // than leaving a sliver
-            let (h, t_new) = if remaining <= proposed * (1.0 + LANDING_SLACK) {
+            let (h, t_new) = if remaining <= self.longest_landing(proposed) {
                 (remaining, t_stop)
             } else if remaining < 2.0 * proposed {
                 (0.5 * remaining, t + 0.5 * remaining)
@@ -343,6 +348,45 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
                 return Ok(t_new);
             }
         }
+    }
+
+    /// Where the next free step from `t` ends to keep steps near the limit on its grid: once
+    /// the controller proposes at least nine tenths of `max_step_s`, at the next multiple
+    /// k·`max_step_s` (one shorter step to reach the grid, then steps of the limit), else
+    /// infinity. An output grid the step grid shares (k·`max_step_s` = n/rate, the same bits
+    /// when 1/`max_step_s` is an integer) then gets a sample at each step end at no extra
+    /// evaluation. The grid does not depend on the output rate, so neither does the
+    /// trajectory.
+    pub fn grid_stop(&self, t: f64) -> f64 {
+        let p = self.parameters;
+        let h = self.h.min(p.max_step_s);
+        if h < (1.0 - GRID_SNAP) * p.max_step_s {
+            return f64::INFINITY;
+        }
+        let per_s = 1.0 / p.max_step_s;
+        let mut k = (t * per_s).floor() + 1.0;
+        if k / per_s <= t {
+            k += 1.0;
+        }
+        if k / per_s - t < GRID_SNAP * h {
+            // not a sliver: the grid point after
+            k += 1.0;
+        }
+        let on_grid = k / per_s;
+        if on_grid - t <= self.longest_landing(h) {
+            on_grid
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The longest step that takes a requested stop whole from a proposal of `h` (≤ the
+    /// limit): up to a tenth longer, never past the limit.
+    fn longest_landing(&self, h: f64) -> f64 {
+        let limit = self.parameters.max_step_s * (1.0 + LANDING_SLACK);
+        (h * (1.0 + GRID_SNAP))
+            .min(limit)
+            .max(h * (1.0 + LANDING_SLACK))
     }
 
     /// The state at `t` inside the last step taken by `step` (fourth order for both pairs).
@@ -511,6 +555,48 @@ pub(super) mod testing {
             "{}: observed order {order} ({coarse} -> {fine})",
             P::NAME
         );
+    }
+
+    /// Free steps at the limit of 0.2 s end on its grid k·0.2 (the bits of k / 5, as an
+    /// output grid of 10 Hz has them) once they reach it, never longer than the limit; steps
+    /// well below the limit are not bound to the grid.
+    pub fn check_grid<P: Pair>() {
+        let mut int = Adaptive::<P, 2>::new(fixed(0.2));
+        let (mut y, mut dy) = ([0.0, 0.0], [0.0; 2]);
+        Forced.rhs(0.0, &y, &mut dy).unwrap();
+        let (mut t, mut on_grid) = (0.0, 0);
+        while t < 10.0 {
+            let stop = int.grid_stop(t).min(10.0);
+            let t_new = int.step(&mut Forced, t, stop, &mut y, &mut dy).unwrap();
+            assert!(
+                t_new - t <= 0.2 * (1.0 + 1e-8),
+                "{}: a step of {}",
+                P::NAME,
+                t_new - t
+            );
+            let k = (t_new * 5.0).round();
+            if on_grid > 0 {
+                assert_eq!(
+                    t_new.to_bits(),
+                    (2.0 * k / 10.0).to_bits(),
+                    "{}: {t_new}",
+                    P::NAME
+                );
+            }
+            if t_new == k / 5.0 {
+                on_grid += 1;
+            }
+            t = t_new;
+        }
+        assert!(on_grid >= 48, "{}: {on_grid} steps on the grid", P::NAME);
+        let mut tight = Adaptive::<P, 2>::new(tolerance(1e-9, 0.2));
+        let (mut y, mut dy) = ([0.0, 0.0], [0.0; 2]);
+        Forced.rhs(0.0, &y, &mut dy).unwrap();
+        let mut t = 0.0;
+        while t < 2.0 {
+            assert_eq!(tight.grid_stop(t), f64::INFINITY, "{}: at {t}", P::NAME);
+            t = tight.step(&mut Forced, t, 2.0, &mut y, &mut dy).unwrap();
+        }
     }
 
     /// Landing on output times, the error at t = 10 stays within 100 rtol, and tightening the

@@ -118,6 +118,11 @@ mod tests {
     }
 
     #[test]
+    fn steps_at_the_limit_run_on_its_grid() {
+        check_grid::<DormandPrince>();
+    }
+
+    #[test]
     fn free_steps_ignore_the_interpolation_and_meet_the_tolerance() {
         let p = AdaptiveParameters {
             rtol: 1e-8,

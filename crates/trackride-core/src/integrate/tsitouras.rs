@@ -196,4 +196,9 @@ mod tests {
     fn continuous_extension_is_accurate_between_steps() {
         check_continuous_extension::<Tsitouras>();
     }
+
+    #[test]
+    fn steps_at_the_limit_run_on_its_grid() {
+        check_grid::<Tsitouras>();
+    }
 }
