@@ -1,7 +1,8 @@
 //! The adaptive engine shared by the 7-stage FSAL 5(4) pairs (Dormand–Prince, Tsitouras):
 //! embedded error estimate, PI step-size controller (Hairer, Nørsett & Wanner, "Solving ODEs
-//! I", §II.4-5), retries across contact events, landing on requested times and free steps
-//! read by the pair's own continuous extension. The local error estimate sees the kinks of
+//! I", §II.4-5), retries across contact events, landing on requested times, free steps read
+//! by the pair's own continuous extension and, near the step limit, kept on its grid
+//! (`Adaptive::grid_stop`). The local error estimate sees the kinks of
 //! stop contacts and lift-off and shortens the step across them.
 
 use super::{IntegrationError, Integrator, IntegratorStats, OdeSystem, first_non_finite};
@@ -369,7 +370,7 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             k += 1.0;
         }
         if k / per_s - t < GRID_SNAP * h {
-            // not a sliver: the grid point after
+            // the next grid point is a sliver away: the one after it
             k += 1.0;
         }
         let on_grid = k / per_s;
