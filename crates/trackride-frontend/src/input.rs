@@ -7,6 +7,7 @@ use serde::de::DeserializeOwned;
 use std::path::{Path, PathBuf};
 use trackride_core::SpecError;
 use trackride_study::input_file;
+use trackride_study::key_suggestion::line_col;
 
 /// A text input: where it came from (for messages) and its contents.
 pub struct Input {
@@ -59,29 +60,5 @@ impl Input {
     }
 }
 
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, col)
-}
-
 /// "did you mean `x`?" for serde's "unknown field `a`, expected one of `b`, `c`" messages.
 pub use trackride_study::key_suggestion::did_you_mean as suggestion;
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn suggests_the_nearest_key() {
-        let m = "unknown field `mas_kg`, expected one of `mass_kg`, `pitch_inertia_kg_m2`";
-        assert_eq!(suggestion(m), " (did you mean `mass_kg`?)");
-        assert_eq!(suggestion("unknown field `zzzz`, expected `mass_kg`"), "");
-    }
-
-    #[test]
-    fn line_and_column_are_one_based() {
-        assert_eq!(line_col("a\nbc\n", 3), (2, 2));
-    }
-}

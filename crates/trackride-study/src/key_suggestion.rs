@@ -34,9 +34,7 @@ pub fn nearest<'a>(got: &str, candidates: impl IntoIterator<Item = &'a str>) -> 
 pub fn toml_error(text: &str, e: &toml::de::Error) -> String {
     let message = e.message();
     let place = e.span().map(|sp| {
-        let before = &text[..sp.start.min(text.len())];
-        let line = before.matches('\n').count() + 1;
-        let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        let (line, col) = line_col(text, sp.start);
         format!("line {line}, column {col}: ")
     });
     format!(
@@ -46,9 +44,23 @@ pub fn toml_error(text: &str, e: &toml::de::Error) -> String {
     )
 }
 
+/// The 1-based line and column (in characters) of byte `offset` of `text`.
+pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, col)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn line_and_column_are_one_based() {
+        assert_eq!(line_col("a\nbc\n", 3), (2, 2));
+        assert_eq!(line_col("é\nxé=", 6), (2, 3));
+    }
 
     #[test]
     fn suggests_the_nearest_key() {
