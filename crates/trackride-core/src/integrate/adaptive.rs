@@ -119,6 +119,9 @@ pub struct Adaptive<P: Pair, const N: usize> {
     h: f64,
     err_prev: f64,
     rejected_last: bool,
+    /// The step accepted next ends just before a located change of regime: the one after it
+    /// crosses the change at `event_step_s`.
+    crossing_next: bool,
     /// `OdeSystem::regime` at the start of the next step (None before the first `step`).
     regime: Option<u128>,
     stats: IntegratorStats,
@@ -140,6 +143,7 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             h: parameters.max_step_s.min(1e-3),
             err_prev: 1e-4,
             rejected_last: false,
+            crossing_next: false,
             regime: None,
             stats: IntegratorStats::default(),
             k: [[0.0; N]; 6],
@@ -266,6 +270,12 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
         // a step of event_step_s lengthened to land on a requested time (`longest_landing`)
         // is an event step
         if self.regime != Some(regime) && h > self.longest_landing(p.event_step_s) {
+            let before = self.locate_regime_change(sys, t, h, y, k1);
+            if before > self.longest_landing(p.event_step_s) {
+                // up to the change first, then across it
+                self.crossing_next = true;
+                return Ok(self.reject(before));
+            }
             return Ok(self.reject(p.event_step_s));
         }
         let [k2, k3, k4, k5, k6, k7] = &self.k;
@@ -290,12 +300,45 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             self.err_prev = err.max(1e-4);
             self.rejected_last = false;
             self.h = (h * grow).min(p.max_step_s);
+            if self.crossing_next {
+                self.h = self.h.min(p.event_step_s);
+                self.crossing_next = false;
+            }
             self.regime = Some(regime);
             self.stats.steps += 1;
             Ok(Attempt::Accepted)
         } else {
             Ok(self.reject(h * (0.9 * err.powf(-0.2)).max(0.2)))
         }
+    }
+
+    /// How far into an attempted step of `h` from (t, y) the system keeps the regime it
+    /// started in: bisection on the attempt's continuous extension (the system evaluated at
+    /// each midpoint) to 1/16 of the step; a midpoint it cannot evaluate counts as changed.
+    fn locate_regime_change<S: OdeSystem<N>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        h: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+    ) -> f64 {
+        let start = self.regime;
+        P::dense(h, y, &self.y_new, k1, &self.k, &mut self.dense);
+        let (mut lo, mut hi) = (0.0, 1.0);
+        let (mut at, mut f) = ([0.0; N], [0.0; N]);
+        for _ in 0..4 {
+            let mid = 0.5 * (lo + hi);
+            P::interpolate(mid, &self.dense, &mut at);
+            self.stats.rhs_evaluations += 1;
+            let same = sys.rhs(t + mid * h, &at, &mut f).is_ok() && Some(sys.regime()) == start;
+            if same {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo * h
     }
 
     /// Before the first step: the regime at the start, from the caller's evaluation of k1.
@@ -325,7 +368,13 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
             let proposed = self.h.min(p.max_step_s);
             // the last step takes the rest; the one before it shares the rest with it rather
             // than leaving a sliver
-            let (h, t_new) = if remaining <= self.longest_landing(proposed) {
+            // a step up to a located change of regime is not lengthened past it
+            let whole = if self.crossing_next {
+                proposed * (1.0 + LANDING_SLACK)
+            } else {
+                self.longest_landing(proposed)
+            };
+            let (h, t_new) = if remaining <= whole {
                 (remaining, t_stop)
             } else if remaining < 2.0 * proposed {
                 (0.5 * remaining, t + 0.5 * remaining)
@@ -361,7 +410,7 @@ impl<P: Pair, const N: usize> Adaptive<P, N> {
     pub fn grid_stop(&self, t: f64) -> f64 {
         let p = self.parameters;
         let h = self.h.min(p.max_step_s);
-        if h < (1.0 - GRID_SNAP) * p.max_step_s {
+        if h < (1.0 - GRID_SNAP) * p.max_step_s || self.crossing_next {
             return f64::INFINITY;
         }
         let per_s = 1.0 / p.max_step_s;
@@ -598,6 +647,60 @@ pub(super) mod testing {
             assert_eq!(tight.grid_stop(t), f64::INFINITY, "{}: at {t}", P::NAME);
             t = tight.step(&mut Forced, t, 2.0, &mut y, &mut dy).unwrap();
         }
+    }
+
+    /// y' = 1 whose regime switches at t = 0.37 (the time of its last evaluation).
+    struct Switch {
+        last_t: f64,
+    }
+    impl OdeSystem<2> for Switch {
+        type Error = ();
+        fn rhs(&mut self, t: f64, _y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), ()> {
+            self.last_t = t;
+            *dy = [1.0, 0.0];
+            Ok(())
+        }
+        fn regime(&self) -> u128 {
+            (self.last_t >= 0.37) as u128
+        }
+    }
+
+    /// A step of 0.2 across the switch is located to 1/16 of it: the next step ends just
+    /// before the switch and the one after crosses it at `event_step_s`, so the run to 1 s
+    /// takes a handful of steps rather than a train of event steps.
+    pub fn check_located_regime_change<P: Pair>() {
+        let mut int = Adaptive::<P, 2>::new(AdaptiveParameters {
+            event_step_s: 0.01,
+            ..fixed(0.2)
+        });
+        let mut sys = Switch { last_t: 0.0 };
+        let (mut y, mut dy) = ([0.0, 0.0], [0.0; 2]);
+        sys.rhs(0.0, &y, &mut dy).unwrap();
+        let (mut t, mut ends) = (0.0, vec![]);
+        while t < 1.0 {
+            t = int.step(&mut sys, t, 1.0, &mut y, &mut dy).unwrap();
+            ends.push(t);
+        }
+        let crossing = ends.iter().position(|&e| e >= 0.37).unwrap();
+        let (before, after) = (ends[crossing - 1], ends[crossing]);
+        assert!(
+            (0.37 - 0.2 / 16.0..0.37).contains(&before),
+            "{}: the step before the switch ends at {before}: {ends:?}",
+            P::NAME
+        );
+        assert!(
+            after - before <= 0.01 * (1.0 + 0.1),
+            "{}: {ends:?}",
+            P::NAME
+        );
+        // without the location: a train of 0.01 steps up to the switch, 14 in all
+        assert!(
+            ends.len() <= 10,
+            "{}: {} steps: {ends:?}",
+            P::NAME,
+            ends.len()
+        );
+        assert!((y[0] - 1.0).abs() < 1e-12, "{}: y(1) = {}", P::NAME, y[0]);
     }
 
     /// Landing on output times, the error at t = 10 stays within 100 rtol, and tightening the

@@ -123,6 +123,11 @@ mod tests {
     }
 
     #[test]
+    fn a_change_of_regime_is_located_within_the_step() {
+        check_located_regime_change::<DormandPrince>();
+    }
+
+    #[test]
     fn free_steps_ignore_the_interpolation_and_meet_the_tolerance() {
         let p = AdaptiveParameters {
             rtol: 1e-8,

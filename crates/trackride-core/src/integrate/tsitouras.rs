@@ -201,4 +201,9 @@ mod tests {
     fn steps_at_the_limit_run_on_its_grid() {
         check_grid::<Tsitouras>();
     }
+
+    #[test]
+    fn a_change_of_regime_is_located_within_the_step() {
+        check_located_regime_change::<Tsitouras>();
+    }
 }
