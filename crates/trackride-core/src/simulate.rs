@@ -356,7 +356,9 @@ impl<'a, const N: usize, const D: usize, const S: usize, const T: usize> Driven<
         if matches!(self.ground, Ground::Held) {
             w.heights = self.work.heights;
         }
-        w.demand = self.work.demand;
+        if self.update_rate_hz.is_some() {
+            w.demand = self.work.demand;
+        }
         let (model, controller) = (self.model, self.controller);
         evaluate::<N, D, S, T>(
             model,
@@ -983,16 +985,15 @@ mod tests {
         );
     }
 
-    /// Every sample with its time and the state it was taken at.
+    /// Every sample with its time, the state it was taken at and its outputs as bits.
     #[derive(Default)]
     struct Taken(Vec<(f64, Vec<f64>, Vec<u64>)>);
 
     impl Observer for Taken {
         fn observe(&mut self, s: &Sample<'_>) {
-            let mut bits: Vec<u64> = s.accelerations.iter().map(|v| v.to_bits()).collect();
-            bits.extend(s.road_m.iter().map(|v| v.to_bits()));
-            bits.extend(s.stations.iter().map(|st| st.contact_force_n.to_bits()));
-            self.0.push((s.t_s, s.state.to_vec(), bits));
+            let mut bits = Bits::default();
+            bits.observe(s);
+            self.0.push((s.t_s, s.state.to_vec(), bits.0));
         }
     }
 
